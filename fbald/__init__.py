@@ -1,0 +1,1 @@
+"""fbald: Python tooling around the ultrasonicDPMFoam CFD-DEM solver."""

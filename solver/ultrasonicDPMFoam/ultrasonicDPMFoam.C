@@ -1,0 +1,151 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+-------------------------------------------------------------------------------
+Application
+    ultrasonicDPMFoam
+
+Group
+    fbald solvers
+
+Description
+    Transient CFD-DEM solver for a cohesive particle bed in incompressible
+    gas, with a moving (vibrating) wall.
+
+    Derived from OpenFOAM v1912's DPMDyMFoam: a dynamic mesh carries the
+    wall motion into the gas, one kinematic colliding cloud carries the
+    particles, and the gas equations carry the cloud's volume fraction.
+    The gas equations, the pressure corrector and the flux correction are
+    upstream's files, included unchanged from the source tree; this file
+    carries the time loop only, so that the project's pieces (the
+    cohesive-contact and vibrating-wall libraries, the DEM step guard) hook
+    in at the right place.
+
+Usage
+    ultrasonicDPMFoam [-cloud name] [-parallel]
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "dynamicFvMesh.H"
+#include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
+#include "pimpleControl.H"
+#include "CorrectPhi.H"
+#include "basicKinematicCollidingCloud.H"
+
+// Upstream's createFields.H names the cloud type through this macro
+#define basicKinematicTypeCloud basicKinematicCollidingCloud
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "CFD-DEM of a cohesive particle bed in incompressible gas"
+        " with a vibrating wall (fbald, derived from DPMDyMFoam)."
+    );
+    argList::addOption
+    (
+        "cloud",
+        "name",
+        "Name of the particle cloud (default: kinematicCloud)"
+    );
+
+    #include "postProcess.H"
+
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createDynamicFvMesh.H"
+    #include "createDyMControls.H"
+    #include "createFields.H"
+    #include "createUcf.H"
+    #include "initContinuityErrs.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readDyMControls.H"
+        #include "CourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        // Particle positions are kept as global coordinates over the mesh
+        // update, so that moving the mesh does not move the particles
+        kinematicCloud.storeGlobalPositions();
+
+        mesh.update();
+
+        // Absolute gas flux from the face velocity mapped onto the new mesh
+        phic = mesh.Sf() & Ucf;
+
+        if (mesh.changing() && correctPhi)
+        {
+            #include "correctPhic.H"
+        }
+
+        fvc::makeRelative(phic, Uc);
+
+        if (mesh.changing() && checkMeshCourantNo)
+        {
+            #include "meshCourantNo.H"
+        }
+
+        continuousPhaseTransport.correct();
+        muc = rhoc*continuousPhaseTransport.nu();
+
+        Info<< "Evolving " << kinematicCloud.name() << endl;
+        kinematicCloud.evolve();
+
+        // Gas volume fraction from the particles' new positions
+        alphac = max(1.0 - kinematicCloud.theta(), alphacMin);
+        alphac.correctBoundaryConditions();
+        alphacf = fvc::interpolate(alphac);
+        alphaPhic = alphacf*phic;
+
+        // Particle momentum source: the explicit part goes into the gas
+        // equations as a force density, the implicit part stays in cloudSU
+        fvVectorMatrix cloudSU(kinematicCloud.SU(Uc));
+        volVectorField cloudVolSUSu
+        (
+            IOobject("cloudVolSUSu", runTime.timeName(), mesh),
+            mesh,
+            dimensionedVector(cloudSU.dimensions()/dimVolume, Zero),
+            zeroGradientFvPatchVectorField::typeName
+        );
+        cloudVolSUSu.primitiveFieldRef() = -cloudSU.source()/mesh.V();
+        cloudVolSUSu.correctBoundaryConditions();
+        cloudSU.source() = Zero;
+
+        // Gas: PIMPLE outer loop, PISO pressure correctors
+        while (pimple.loop())
+        {
+            #include "UcEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                continuousPhaseTurbulence->correct();
+            }
+        }
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
