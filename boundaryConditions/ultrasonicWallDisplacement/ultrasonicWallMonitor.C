@@ -1,0 +1,143 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+\*---------------------------------------------------------------------------*/
+
+#include "ultrasonicWallMonitor.H"
+#include "ultrasonicWallDisplacementPointPatchVectorField.H"
+#include "pointFields.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(ultrasonicWallMonitor, 0);
+    addToRunTimeSelectionTable(functionObject, ultrasonicWallMonitor, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::ultrasonicWallMonitor::writeFileHeader(Ostream& os)
+{
+    writeHeader(os, "Motion of patch " + patchName_);
+    writeCommented(os, "Time");
+    writeTabbed(os, "s_field");
+    writeTabbed(os, "x_wall");
+    writeTabbed(os, "v_bc");
+    writeTabbed(os, "U_wall");
+    writeTabbed(os, "swept");
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::ultrasonicWallMonitor::ultrasonicWallMonitor
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, typeName, dict),
+    patchName_(),
+    patchi_(-1),
+    fieldName_("pointDisplacement"),
+    UName_("U")
+{
+    read(dict);
+    writeFileHeader(file());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::ultrasonicWallMonitor::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    writeFile::read(dict);
+
+    patchName_ = dict.get<word>("patch");
+    patchi_ = mesh_.boundaryMesh().findPatchID(patchName_);
+    if (patchi_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry patch " << patchName_ << " is not a patch of the mesh;"
+            << " patches: " << mesh_.boundaryMesh().names()
+            << exit(FatalIOError);
+    }
+    fieldName_ = dict.lookupOrDefault<word>("field", "pointDisplacement");
+    UName_ = dict.lookupOrDefault<word>("U", "U");
+
+    return true;
+}
+
+
+bool Foam::functionObjects::ultrasonicWallMonitor::execute()
+{
+    const ultrasonicWallDisplacementPointPatchVectorField* bcPtr =
+        ultrasonicWallDisplacementPointPatchVectorField::find
+        (
+            mesh_, patchi_, fieldName_
+        );
+
+    if (!bcPtr)
+    {
+        WarningInFunction
+            << "No " << ultrasonicWallDisplacementPointPatchVectorField::typeName
+            << " condition on patch " << patchName_ << " of field "
+            << fieldName_ << "; nothing recorded" << endl;
+        return false;
+    }
+
+    const ultrasonicWallDisplacementPointPatchVectorField& bc = *bcPtr;
+    const vector& d = bc.direction();
+    const scalar t = time_.value();
+
+    const scalar sField = gAverage(bc & d);
+
+    const fvPatch& fvp = mesh_.boundary()[patchi_];
+    const scalarField& magSf = fvp.magSf();
+    const scalar area = gSum(magSf);
+    const scalar xWall = gSum(magSf*(fvp.Cf() & d))/area;
+
+    scalar UWall = 0;
+    if (mesh_.foundObject<volVectorField>(UName_))
+    {
+        const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
+        UWall = gSum(magSf*(U.boundaryField()[patchi_] & d))/area;
+    }
+
+    scalar swept = 0;
+    if (mesh_.moving())
+    {
+        swept = -gSum(mesh_.phi().boundaryField()[patchi_]);
+    }
+
+    if (Pstream::master())
+    {
+        OFstream& os = file();
+        writeCurrentTime(os);
+        os  << setprecision(15)
+            << tab << sField << tab << xWall << tab << bc.velocity(t)
+            << tab << UWall << tab << swept << endl;
+    }
+
+    return true;
+}
+
+
+bool Foam::functionObjects::ultrasonicWallMonitor::write()
+{
+    return true;
+}
+
+
+// ************************************************************************* //

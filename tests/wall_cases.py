@@ -1,0 +1,83 @@
+"""Helpers for the vibrating-wall tests: prepare, run and read the small
+OpenFOAM cases in tests/cases/ (reading files only; no physics here)."""
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
+
+from fbald.foam import ROOT, run_app
+
+CASES = ROOT / "tests" / "cases"
+FLOAT = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+
+
+def prepare(dest: Path, name: str = "wallGasChannel", mesh: bool = True,
+            **params) -> Path:
+    """Copy tests/cases/<name> to dest, set caseParameters entries, blockMesh."""
+    shutil.copytree(CASES / name, dest,
+                    ignore=shutil.ignore_patterns("log.*", "postProcessing"))
+    if params:
+        par = ParsedParameterFile(str(dest / "system" / "caseParameters"))
+        for key, value in params.items():
+            par[key] = value
+        par.writeFile()
+    if mesh:
+        run_app("blockMesh", dest)
+    return dest
+
+
+def parameters(case: Path) -> dict:
+    """caseParameters as a dict."""
+    return dict(ParsedParameterFile(str(case / "system" / "caseParameters")).content)
+
+
+def read_dat(path: Path) -> np.ndarray:
+    """A function-object table (comment lines start with #) as a 2-D array."""
+    rows = [[float(v) for v in line.split()] for line in path.read_text().splitlines()
+            if line.strip() and not line.startswith("#")]
+    return np.array(rows)
+
+
+def postproc(case: Path, fo: str, filename: str) -> np.ndarray:
+    """The table function object `fo` wrote, all its start-time folders joined."""
+    folders = sorted((case / "postProcessing" / fo).iterdir(), key=lambda p: float(p.name))
+    return np.vstack([read_dat(f / filename) for f in folders])
+
+
+def read_points(path: Path) -> np.ndarray:
+    """An OpenFOAM ascii vectorField file (polyMesh/points) as an (n, 3) array."""
+    text = path.read_text()
+    body = text[text.index("}") + 1:]  # after the FoamFile header
+    vec = re.findall(rf"\(({FLOAT})\s+({FLOAT})\s+({FLOAT})\)", body)
+    return np.array(vec, dtype=float)
+
+
+def written_times(case: Path) -> list[str]:
+    """Time folders written by the run, 0 excluded, in order."""
+    out = []
+    for p in case.iterdir():
+        try:
+            t = float(p.name)
+        except ValueError:
+            continue
+        if p.is_dir() and t > 0:
+            out.append(p.name)
+    return sorted(out, key=float)
+
+
+def check_mesh(case: Path, time: str) -> dict:
+    """Run checkMesh at one time; return min volume, max non-orthogonality, ok."""
+    log = run_app("checkMesh", case, "-time", time, log=f"log.checkMesh.{time}",
+                  check=False)
+    text = log.read_text()
+    vol = re.search(rf"Min volume = ({FLOAT})", text)
+    nonorth = re.search(rf"Mesh non-orthogonality Max: ({FLOAT})", text)
+    return {
+        "min_volume": float(vol.group(1)) if vol else float("nan"),
+        "max_nonortho": float(nonorth.group(1)) if nonorth else float("nan"),
+        "ok": "Mesh OK." in text,
+    }
