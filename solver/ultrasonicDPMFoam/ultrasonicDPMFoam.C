@@ -32,6 +32,7 @@ Usage
 #include "pimpleControl.H"
 #include "CorrectPhi.H"
 #include "basicKinematicCollidingCloud.H"
+#include "ultrasonicWallDisplacementPointPatchVectorField.H"
 
 // Upstream's createFields.H names the cloud type through this macro
 #define basicKinematicTypeCloud basicKinematicCollidingCloud
@@ -97,6 +98,8 @@ int main(int argc, char *argv[])
 
         continuousPhaseTransport.correct();
         muc = rhoc*continuousPhaseTransport.nu();
+
+        #include "ultrasonicWallVelocity.H"
 
         Info<< "Evolving " << kinematicCloud.name() << endl;
         kinematicCloud.evolve();
