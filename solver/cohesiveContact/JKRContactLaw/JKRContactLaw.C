@@ -1,0 +1,233 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+\*---------------------------------------------------------------------------*/
+
+#include "JKRContactLaw.H"
+#include "mathematicalConstants.H"
+
+using Foam::constant::mathematical::pi;
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+Foam::scalar Foam::JKRContactLaw::Estar
+(
+    scalar E1,
+    scalar nu1,
+    scalar E2,
+    scalar nu2
+)
+{
+    return 1.0/((1.0 - sqr(nu1))/E1 + (1.0 - sqr(nu2))/E2);
+}
+
+
+Foam::scalar Foam::JKRContactLaw::Gstar
+(
+    scalar E1,
+    scalar nu1,
+    scalar E2,
+    scalar nu2
+)
+{
+    return
+        1.0
+       /(
+            2.0*(2.0 - nu1)*(1.0 + nu1)/E1
+          + 2.0*(2.0 - nu2)*(1.0 + nu2)/E2
+        );
+}
+
+
+Foam::scalar Foam::JKRContactLaw::beta(scalar e)
+{
+    const scalar lnE = log(e);
+    return lnE/sqrt(sqr(lnE) + sqr(pi));
+}
+
+
+Foam::scalar Foam::JKRContactLaw::contactRadius
+(
+    scalar delta,
+    scalar Rstar,
+    scalar Estar,
+    scalar gamma
+)
+{
+    if (gamma <= 0)
+    {
+        return sqrt(Rstar*max(delta, scalar(0)));
+    }
+
+    const scalar c = 2.0*sqrt(pi*gamma/Estar);
+
+    // Start above the largest root of the convex g(x) = x^4/R* - c x - delta
+    scalar x =
+        sqrt(sqrt(Rstar*max(delta, scalar(0)))) + cbrt(c*Rstar);
+
+    for (int iter = 0; iter < 100; ++iter)
+    {
+        const scalar x3 = x*x*x;
+        const scalar g = x3*x/Rstar - c*x - delta;
+        const scalar dg = 4.0*x3/Rstar - c;
+
+        if (dg <= 0)
+        {
+            // Only reached below the separation overlap (no root)
+            break;
+        }
+
+        const scalar dx = g/dg;
+        x -= dx;
+
+        if (mag(dx) <= 1e-15*x)
+        {
+            break;
+        }
+    }
+
+    return x*x;
+}
+
+
+Foam::scalar Foam::JKRContactLaw::normalForce
+(
+    scalar a,
+    scalar Rstar,
+    scalar Estar,
+    scalar gamma
+)
+{
+    return
+        4.0*Estar*a*a*a/(3.0*Rstar)
+      - 4.0*sqrt(pi*gamma*Estar)*a*sqrt(a);
+}
+
+
+Foam::scalar Foam::JKRContactLaw::overlap
+(
+    scalar a,
+    scalar Rstar,
+    scalar Estar,
+    scalar gamma
+)
+{
+    return a*a/Rstar - sqrt(4.0*pi*gamma*a/Estar);
+}
+
+
+Foam::scalar Foam::JKRContactLaw::separationRadius
+(
+    scalar Rstar,
+    scalar Estar,
+    scalar gamma
+)
+{
+    return cbrt(pi*gamma*sqr(Rstar)/(4.0*Estar));
+}
+
+
+Foam::scalar Foam::JKRContactLaw::separationOverlap
+(
+    scalar Rstar,
+    scalar Estar,
+    scalar gamma
+)
+{
+    if (gamma <= 0)
+    {
+        return 0;
+    }
+
+    return overlap(separationRadius(Rstar, Estar, gamma), Rstar, Estar, gamma);
+}
+
+
+Foam::scalar Foam::JKRContactLaw::pullOffForce(scalar Rstar, scalar gamma)
+{
+    return 3.0*pi*gamma*Rstar;
+}
+
+
+Foam::scalar Foam::JKRContactLaw::rayleighTime
+(
+    scalar R,
+    scalar rho,
+    scalar E,
+    scalar nu
+)
+{
+    const scalar G = E/(2.0*(1.0 + nu));
+    return pi*R*sqrt(rho/G)/(0.1631*nu + 0.8766);
+}
+
+
+Foam::vector Foam::JKRContactLaw::tangentialForce
+(
+    vector& spring,
+    const vector& n,
+    const vector& Ut,
+    scalar St,
+    scalar etaT,
+    scalar limit,
+    scalar deltaT
+)
+{
+    // Keep the spring in the current tangent plane, with its length
+    const scalar len0 = mag(spring);
+    spring -= (spring & n)*n;
+    const scalar len1 = mag(spring);
+    if (len1 > VSMALL)
+    {
+        spring *= len0/len1;
+    }
+
+    spring += Ut*deltaT;
+
+    vector fT = -St*spring - etaT*Ut;
+
+    const scalar fTMag = mag(fT);
+
+    if (fTMag > limit)
+    {
+        // Sliding: the force sits on the Coulomb limit along the trial
+        // force, and the spring holds what the elastic part can carry
+        fT *= limit/fTMag;
+
+        if (St > VSMALL)
+        {
+            spring = -(fT + etaT*Ut)/St;
+        }
+        else
+        {
+            spring = Zero;
+        }
+    }
+
+    return fT;
+}
+
+
+Foam::vector Foam::JKRContactLaw::rollingTorque
+(
+    const vector& omegaRel,
+    scalar muR,
+    scalar N,
+    scalar Rstar,
+    scalar Istar,
+    scalar deltaT
+)
+{
+    const scalar wMag = mag(omegaRel);
+
+    if (muR <= 0 || N <= 0 || wMag < VSMALL)
+    {
+        return Zero;
+    }
+
+    const scalar T = min(muR*N*Rstar, Istar*wMag/deltaT);
+
+    return -T*omegaRel/wMag;
+}
+
+
+// ************************************************************************* //

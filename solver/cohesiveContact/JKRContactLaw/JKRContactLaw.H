@@ -1,0 +1,173 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+-------------------------------------------------------------------------------
+Class
+    Foam::JKRContactLaw
+
+Group
+    fbald cohesiveContact
+
+Description
+    The scalar Hertz-Mindlin + JKR contact law shared by the pair and the
+    wall models, free of any cloud so that it can be tested on its own.
+
+    Paper: Zhang et al., ultrasonic-vibration-assisted FB-ALD, section 2.2:
+
+        F_n(a)  = 4 E* a^3/(3 R*) - 4 sqrt(pi gamma E*) a^(3/2)      (eq 11)
+        delta_n = a^2/R* - sqrt(4 pi gamma a/E*)                      (eq 17)
+        S_n = 2 E* a,  S_t = 8 G* a                                (eqs 15, 16)
+        F_dn = -2 sqrt(5/6) beta sqrt(S_n m*) v_n,
+        beta = ln e / sqrt(ln^2 e + pi^2)                          (eqs 13, 14)
+
+    F_n is positive when repulsive. gamma is the "surfaceEnergy" entry as
+    eq 11 prints it, so the largest tension (the minimum of eq 11 over a) is
+    3 pi gamma R*, and the contact separates where d(delta)/da = 0:
+
+        a_sep = (pi gamma R*^2/(4 E*))^(1/3),  F(a_sep) = -5/3 pi gamma R*.
+
+    The stiffnesses are the Hertz ones written with the contact radius,
+    S_n = 2 E* a (equal to eq 15 when gamma = 0, since then a^2 = R* delta).
+    Unlike the slope of the JKR force they never turn negative, so the
+    damping built on them stays real on the whole tensile branch.
+
+    Contact radius from the overlap (the method): with x = sqrt(a), eq 17 is
+    g(x) = x^4/R* - c x - delta = 0, c = 2 sqrt(pi gamma/E*). g is convex
+    for x > 0, so Newton's method started above the largest root converges
+    monotonically onto it (the stable JKR branch, a >= a_sep). The start
+    x0 = (R* max(delta, 0))^(1/4) + (c R*)^(1/3) satisfies g(x0) >= 0 for
+    every delta. The iteration stops when the step is below 1e-15 x; when
+    delta is below the separation overlap there is no root, and the caller
+    must not ask (isInContact says so). With gamma = 0, a = sqrt(R* delta).
+
+SourceFiles
+    JKRContactLaw.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef JKRContactLaw_H
+#define JKRContactLaw_H
+
+#include "scalar.H"
+#include "vector.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class JKRContactLaw Declaration
+\*---------------------------------------------------------------------------*/
+
+class JKRContactLaw
+{
+public:
+
+    // Static Member Functions
+
+        //- Equivalent modulus 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2 (eq 18)
+        static scalar Estar(scalar E1, scalar nu1, scalar E2, scalar nu2);
+
+        //- Equivalent shear modulus 1/G* = 2(2-nu1)(1+nu1)/E1 + (same, 2)
+        static scalar Gstar(scalar E1, scalar nu1, scalar E2, scalar nu2);
+
+        //- Damping factor beta of eqs 13-14 from the restitution e
+        static scalar beta(scalar e);
+
+        //- Contact radius on the stable JKR branch for overlap delta
+        static scalar contactRadius
+        (
+            scalar delta,
+            scalar Rstar,
+            scalar Estar,
+            scalar gamma
+        );
+
+        //- Normal force of eq 11 (positive: repulsive) at contact radius a
+        static scalar normalForce
+        (
+            scalar a,
+            scalar Rstar,
+            scalar Estar,
+            scalar gamma
+        );
+
+        //- Overlap of eq 17 at contact radius a
+        static scalar overlap
+        (
+            scalar a,
+            scalar Rstar,
+            scalar Estar,
+            scalar gamma
+        );
+
+        //- Contact radius at separation, where d(delta)/da = 0
+        static scalar separationRadius
+        (
+            scalar Rstar,
+            scalar Estar,
+            scalar gamma
+        );
+
+        //- Overlap at separation (<= 0); zero when gamma = 0
+        static scalar separationOverlap
+        (
+            scalar Rstar,
+            scalar Estar,
+            scalar gamma
+        );
+
+        //- Largest tension of eq 11: 3 pi gamma R*
+        static scalar pullOffForce(scalar Rstar, scalar gamma);
+
+        //- Rayleigh time step of a particle of radius R
+        //  pi R sqrt(rho/G)/(0.1631 nu + 0.8766), G = E/(2(1 + nu))
+        static scalar rayleighTime
+        (
+            scalar R,
+            scalar rho,
+            scalar E,
+            scalar nu
+        );
+
+        //- Tangential force of a Mindlin spring with a Coulomb limit.
+        //  spring is the tangential overlap (updated: rotated into the
+        //  tangent plane of n, advanced by Ut*deltaT, and shortened to the
+        //  Coulomb limit while sliding); Ut the tangential velocity of the
+        //  contact point; returns the force on the first body.
+        static vector tangentialForce
+        (
+            vector& spring,
+            const vector& n,
+            const vector& Ut,
+            scalar St,
+            scalar etaT,
+            scalar limit,
+            scalar deltaT
+        );
+
+        //- Constant directional torque on the first body (rolling
+        //  resistance, model A of Ai et al. 2011): -muR N R* w/|w|, w the
+        //  relative rolling angular velocity, capped at the torque that
+        //  stops w within deltaT for the rolling inertia Istar.
+        static vector rollingTorque
+        (
+            const vector& omegaRel,
+            scalar muR,
+            scalar N,
+            scalar Rstar,
+            scalar Istar,
+            scalar deltaT
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,243 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+\*---------------------------------------------------------------------------*/
+
+#include "PairHertzMindlinJKR.H"
+#include "JKRContactLaw.H"
+#include "contactCoeffs.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::PairHertzMindlinJKR<CloudType>::findMinMaxProperties
+(
+    scalar& rMin,
+    scalar& rhoMax,
+    scalar& UMagMax
+) const
+{
+    rMin = VGREAT;
+    rhoMax = -VGREAT;
+    UMagMax = 0;
+
+    for (const typename CloudType::parcelType& p : this->owner())
+    {
+        const scalar r = 0.5*p.d();
+        rMin = min(r, rMin);
+        rhoMax = max(p.rho(), rhoMax);
+        UMagMax = max(mag(p.U()) + mag(p.omega())*r, UMagMax);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::PairHertzMindlinJKR<CloudType>::PairHertzMindlinJKR
+(
+    const dictionary& dict,
+    CloudType& cloud
+)
+:
+    PairModel<CloudType>(dict, cloud, typeName),
+    E_(0),
+    nu_(0),
+    Estar_(0),
+    Gstar_(0),
+    e_(1),
+    beta_(0),
+    mu_(0),
+    muR_(0),
+    gamma_(0),
+    collisionResolutionSteps_(1),
+    rayleighFraction_(0.2)
+{
+    using namespace contactCoeffs;
+    const dictionary& coeffs = this->coeffDict();
+
+    E_ = readBounded(coeffs, "youngsModulus", 0, false, VGREAT, true);
+    nu_ = readBounded(coeffs, "poissonsRatio", -1, false, 0.5, false);
+    e_ = readBounded(coeffs, "restitution", 0, false, 1, true);
+    mu_ = readBounded(coeffs, "frictionCoefficient", 0, true, VGREAT, true);
+    muR_ = readBounded(coeffs, "rollingFriction", 0, true, VGREAT, true);
+    gamma_ = readBounded(coeffs, "surfaceEnergy", 0, true, VGREAT, true);
+    collisionResolutionSteps_ =
+        readBounded(coeffs, "collisionResolutionSteps", 0, false, VGREAT, true);
+    rayleighFraction_ =
+        readBoundedOrDefault
+        (
+            coeffs, "rayleighFraction", 0.2, 0, false, VGREAT, true
+        );
+
+    Estar_ = JKRContactLaw::Estar(E_, nu_, E_, nu_);
+    Gstar_ = JKRContactLaw::Gstar(E_, nu_, E_, nu_);
+    beta_ = JKRContactLaw::beta(e_);
+
+    Info<< "    " << typeName << ": E* = " << Estar_ << " Pa, G* = " << Gstar_
+        << " Pa, beta = " << beta_ << ", surfaceEnergy gamma = " << gamma_
+        << " J/m2 (eq 11 as printed: largest tension 3 pi gamma R*)" << nl;
+
+    if (coeffs.found("referenceDiameter"))
+    {
+        const scalar d =
+            readBounded(coeffs, "referenceDiameter", 0, false, VGREAT, true);
+        const scalar Rstar = 0.25*d;
+        const scalar weight =
+            this->owner().constProps().rho0()
+           *constant::mathematical::pi*pow3(d)/6.0
+           *mag(this->owner().g().value());
+        const scalar Fc = JKRContactLaw::pullOffForce(Rstar, gamma_);
+
+        Info<< "    " << typeName << ": for d = " << d << " m, R* = " << Rstar
+            << " m: largest tension 3 pi gamma R* = " << Fc << " N"
+            << ", cohesion/weight = ";
+        if (weight > 0)
+        {
+            Info<< Fc/weight;
+        }
+        else
+        {
+            Info<< "(no gravity)";
+        }
+        Info<< ", separation overlap = "
+            << JKRContactLaw::separationOverlap(Rstar, Estar_, gamma_)
+            << " m, Rayleigh time = "
+            << JKRContactLaw::rayleighTime
+               (
+                   0.5*d, this->owner().constProps().rho0(), E_, nu_
+               )
+            << " s" << nl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::label Foam::PairHertzMindlinJKR<CloudType>::nSubCycles() const
+{
+    if (!this->owner().size())
+    {
+        return 1;
+    }
+
+    scalar rMin, rhoMax, UMagMax;
+    findMinMaxProperties(rMin, rhoMax, UMagMax);
+
+    // Hertz impact time of the fastest particle on the smallest pair
+    // (R* = rMin/2); pi^(7/5) (5/4)^(2/5) = 5.429675
+    const scalar dtHertz =
+        5.429675*0.5*rMin
+       *pow(rhoMax/(Estar_*sqrt(UMagMax) + VSMALL), 0.4)
+       /collisionResolutionSteps_;
+
+    const scalar dtRayleigh =
+        rayleighFraction_*JKRContactLaw::rayleighTime(rMin, rhoMax, E_, nu_);
+
+    return ceil
+    (
+        this->owner().time().deltaTValue()/min(dtHertz, dtRayleigh)
+    );
+}
+
+
+template<class CloudType>
+void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
+(
+    typename CloudType::parcelType& pA,
+    typename CloudType::parcelType& pB
+) const
+{
+    const vector r_AB = pA.position() - pB.position();
+    const scalar rA = 0.5*pA.d();
+    const scalar rB = 0.5*pB.d();
+    const scalar dist = mag(r_AB);
+    const scalar delta = rA + rB - dist;
+    const scalar Rstar = rA*rB/(rA + rB);
+
+    if (delta < 0)
+    {
+        // Tension at negative overlap only for an existing contact on the
+        // JKR branch; otherwise the records are left untouched and expire
+        if
+        (
+            gamma_ <= 0
+         || delta <= JKRContactLaw::separationOverlap(Rstar, Estar_, gamma_)
+         || !pA.collisionRecords().checkPairRecord(pB.origProc(), pB.origId())
+        )
+        {
+            return;
+        }
+    }
+
+    const scalar forceCoeff = this->forceCoeff(pA, pB);
+    const vector n = r_AB/(dist + VSMALL);
+    const vector U_AB = pA.U() - pB.U();
+    const scalar mStar = pA.mass()*pB.mass()/(pA.mass() + pB.mass());
+    const scalar deltaT = this->owner().mesh().time().deltaTValue();
+
+    const scalar a =
+        JKRContactLaw::contactRadius(delta, Rstar, Estar_, gamma_);
+    const scalar FJKR =
+        JKRContactLaw::normalForce(a, Rstar, Estar_, gamma_);
+
+    // Damping (eq 13) on the Hertz stiffness S_n = 2 E* a
+    const scalar dampCoeff = 2.0*sqrt(5.0/6.0)*mag(beta_);
+    const scalar Sn = 2.0*Estar_*a;
+    const scalar etaN = dampCoeff*sqrt(Sn*mStar);
+
+    const vector fN_AB = (FJKR - etaN*(U_AB & n))*n;
+
+    // Tangential (eqs 12, 14, 16), spring kept in A's record
+    vector& spring_AB =
+        pA.collisionRecords().matchPairRecord
+        (
+            pB.origProc(),
+            pB.origId()
+        ).collisionData();
+
+    vector& spring_BA =
+        pB.collisionRecords().matchPairRecord
+        (
+            pA.origProc(),
+            pA.origId()
+        ).collisionData();
+
+    const vector Ut =
+        U_AB - (U_AB & n)*n - ((rA*pA.omega() + rB*pB.omega()) ^ n);
+
+    const scalar St = 8.0*Gstar_*a;
+    const scalar etaT = dampCoeff*sqrt(St*mStar);
+    const scalar load =
+        max(FJKR + 2.0*JKRContactLaw::pullOffForce(Rstar, gamma_), scalar(0));
+
+    const vector fT_AB =
+        JKRContactLaw::tangentialForce
+        (
+            spring_AB, n, Ut, St, etaT, mu_*load, deltaT
+        );
+    spring_BA = -spring_AB;
+
+    // Rolling resistance on the relative rolling angular velocity
+    vector wRel = pA.omega() - pB.omega();
+    wRel -= (wRel & n)*n;
+    const scalar IA = pA.momentOfInertia();
+    const scalar IB = pB.momentOfInertia();
+    const vector tR_AB =
+        JKRContactLaw::rollingTorque
+        (
+            wRel, muR_, load, Rstar, IA*IB/(IA + IB), deltaT
+        );
+
+    const vector f_AB = forceCoeff*(fN_AB + fT_AB);
+
+    pA.f() += f_AB;
+    pB.f() -= f_AB;
+
+    pA.torque() += forceCoeff*(((-rA*n) ^ fT_AB) + tR_AB);
+    pB.torque() += forceCoeff*(((rB*n) ^ -fT_AB) - tR_AB);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,198 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+-------------------------------------------------------------------------------
+Class
+    Foam::PairHertzMindlinJKR
+
+Group
+    fbald cohesiveContact
+
+Description
+    Particle-particle Hertz-Mindlin contact with JKR cohesion, after the
+    paper's section 2.2 (eqs 11-20); the scalar law is JKRContactLaw.
+
+    - Normal force: eq 11 with the contact radius a from eq 17 (Newton on
+      the stable branch, see JKRContactLaw.H), plus the damping of eq 13
+      with S_n = 2 E* a. Positive surfaceEnergy gives cohesion; zero gives
+      plain Hertz-Mindlin.
+    - Hysteresis: a contact forms when the surfaces touch (delta >= 0) and
+      from then on carries tension at negative overlap until delta falls
+      below the JKR separation overlap. "In contact" is the existence of the
+      pair's collision record, so it follows the particles across cells and
+      processors and is written and read with the cloud (restarts).
+    - Tangential: Mindlin spring S_t = 8 G* a (eqs 12, 16) on the record's
+      tangential overlap, with the damping of eq 14, limited by Coulomb
+      friction mu N. The normal load is N = F_JKR + 2 F_c (as LAMMPS's
+      granular JKR), F_JKR the elastic force of eq 11 without damping and
+      F_c = 3 pi gamma R* its largest tension; N > 0 on the whole JKR
+      branch and N = F_Hertz when gamma = 0.
+    - Rolling friction: constant directional torque -mu_r N R* w/|w| on the
+      relative rolling angular velocity w (model A of Ai et al., Powder
+      Technol. 2011), capped so that it cannot reverse w in one step.
+    - E*, R*, m* per pair (eqs 18-20); one material per cloud (E, nu below).
+    - Time step: the number of collision sub-cycles resolves the Hertz
+      impact of the fastest particle with collisionResolutionSteps steps
+      and keeps the sub-step below rayleighFraction times the Rayleigh time
+      of the smallest particle (a resting cohesive bed needs the latter).
+
+    The surface-energy convention: surfaceEnergy is gamma as eq 11 prints
+    it, so the largest tension is 3 pi gamma R* (twice the 1.5 pi gamma R*
+    of classical JKR with work of adhesion w = 2 gamma). The constructor
+    prints that force and its ratio to the weight of the cloud's particle of
+    diameter referenceDiameter.
+
+Usage
+    In constant/kinematicCloudProperties:
+    \verbatim
+    subModels
+    {
+        collisionModel  pairCollision;
+
+        pairCollisionCoeffs
+        {
+            maxInteractionDistance  4.2e-5;  // >= largest diameter
+            writeReferredParticleCloud no;
+
+            pairModel   pairHertzMindlinJKR;
+
+            pairHertzMindlinJKRCoeffs
+            {
+                youngsModulus       1e5;    // E [Pa], > 0
+                poissonsRatio       0.3;    // nu, in (-1, 0.5)
+                restitution         0.9;    // e, in (0, 1]
+                frictionCoefficient 0.3;    // mu, >= 0
+                rollingFriction     0.01;   // mu_r, >= 0
+                surfaceEnergy       4e-5;   // gamma of eq 11 [J/m2], >= 0;
+                                            // max tension 3 pi gamma R*
+                collisionResolutionSteps 12; // Hertz impact, > 0
+                rayleighFraction    0.2;    // optional, sub-step/t_Rayleigh
+                referenceDiameter   4e-5;   // optional, for the printed
+                                            // cohesion/weight ratio
+            }
+
+            wallModel   wallHertzMindlin;
+            ...
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    PairHertzMindlinJKR.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef PairHertzMindlinJKR_H
+#define PairHertzMindlinJKR_H
+
+#include "PairModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class PairHertzMindlinJKR Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class PairHertzMindlinJKR
+:
+    public PairModel<CloudType>
+{
+    // Private data
+
+        //- Young's modulus and Poisson's ratio of the particles
+        scalar E_;
+        scalar nu_;
+
+        //- Equivalent moduli of a pair (eq 18 and its shear analogue)
+        scalar Estar_;
+        scalar Gstar_;
+
+        //- Restitution and its damping factor beta (eqs 13-14)
+        scalar e_;
+        scalar beta_;
+
+        //- Sliding and rolling friction coefficients
+        scalar mu_;
+        scalar muR_;
+
+        //- Surface energy gamma of eq 11
+        scalar gamma_;
+
+        //- Steps per Hertz impact for the sub-cycle count
+        scalar collisionResolutionSteps_;
+
+        //- Largest collision sub-step as a fraction of the Rayleigh time
+        scalar rayleighFraction_;
+
+
+    // Private Member Functions
+
+        //- Smallest radius, largest density, largest speed in the cloud
+        void findMinMaxProperties
+        (
+            scalar& rMin,
+            scalar& rhoMax,
+            scalar& UMagMax
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("pairHertzMindlinJKR");
+
+
+    // Constructors
+
+        //- Construct from dictionary
+        PairHertzMindlinJKR(const dictionary& dict, CloudType& cloud);
+
+
+    //- Destructor
+    virtual ~PairHertzMindlinJKR() = default;
+
+
+    // Member Functions
+
+        //- Surface energy gamma of eq 11
+        scalar surfaceEnergy() const
+        {
+            return gamma_;
+        }
+
+        //- The model sub-cycles the collision step
+        virtual bool controlsTimestep() const
+        {
+            return true;
+        }
+
+        //- Sub-cycles for the Hertz impact and the Rayleigh bound
+        virtual label nSubCycles() const;
+
+        //- Evaluate the contact of a pair of parcels
+        virtual void evaluatePair
+        (
+            typename CloudType::parcelType& pA,
+            typename CloudType::parcelType& pB
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "PairHertzMindlinJKR.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

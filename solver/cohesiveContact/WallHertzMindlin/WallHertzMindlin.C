@@ -1,0 +1,233 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+\*---------------------------------------------------------------------------*/
+
+#include "WallHertzMindlin.H"
+#include "JKRContactLaw.H"
+#include "contactCoeffs.H"
+#include "wordRes.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::vector Foam::WallHertzMindlin<CloudType>::wallVelocity
+(
+    const WallSiteData<vector>& data
+) const
+{
+    const label patchi = data.patchIndex();
+
+    if (patchi >= 0 && patchi < moving_.size() && moving_[patchi])
+    {
+        return data.wallData();
+    }
+
+    return Zero;
+}
+
+
+template<class CloudType>
+void Foam::WallHertzMindlin<CloudType>::evaluateSite
+(
+    typename CloudType::parcelType& p,
+    const point& site,
+    const WallSiteData<vector>& data
+) const
+{
+    const scalar r = 0.5*p.d();
+    const vector r_PW = p.position() - site;
+    const scalar dist = mag(r_PW);
+    const scalar delta = r - dist;
+
+    if (delta < 0)
+    {
+        if
+        (
+            gamma_ <= 0
+         || delta <= JKRContactLaw::separationOverlap(r, Estar_, gamma_)
+         || !p.collisionRecords().checkWallRecord(-r_PW, pREff(p))
+        )
+        {
+            return;
+        }
+    }
+
+    const vector n = r_PW/(dist + VSMALL);
+    const vector U_PW = p.U() - wallVelocity(data);
+    const scalar m = p.mass();
+    const scalar deltaT = this->owner().mesh().time().deltaTValue();
+
+    const scalar a = JKRContactLaw::contactRadius(delta, r, Estar_, gamma_);
+    const scalar FJKR = JKRContactLaw::normalForce(a, r, Estar_, gamma_);
+
+    const scalar dampCoeff = 2.0*sqrt(5.0/6.0)*mag(beta_);
+    const scalar etaN = dampCoeff*sqrt(2.0*Estar_*a*m);
+
+    const vector fN = (FJKR - etaN*(U_PW & n))*n;
+
+    vector& spring =
+        p.collisionRecords().matchWallRecord(-r_PW, pREff(p)).collisionData();
+
+    const vector Ut = U_PW - (U_PW & n)*n + (p.omega() ^ (-r*n));
+
+    const scalar St = 8.0*Gstar_*a;
+    const scalar etaT = dampCoeff*sqrt(St*m);
+    const scalar load =
+        max(FJKR + 2.0*JKRContactLaw::pullOffForce(r, gamma_), scalar(0));
+
+    const vector fT =
+        JKRContactLaw::tangentialForce
+        (
+            spring, n, Ut, St, etaT, mu_*load, deltaT
+        );
+
+    vector w = p.omega();
+    w -= (w & n)*n;
+    const vector tR =
+        JKRContactLaw::rollingTorque
+        (
+            w, muR_, load, r, p.momentOfInertia(), deltaT
+        );
+
+    p.f() += fN + fT;
+    p.torque() += ((-r*n) ^ fT) + tR;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::WallHertzMindlin<CloudType>::WallHertzMindlin
+(
+    const dictionary& dict,
+    CloudType& cloud
+)
+:
+    WallModel<CloudType>(dict, cloud, typeName),
+    Estar_(0),
+    Gstar_(0),
+    beta_(0),
+    mu_(0),
+    muR_(0),
+    gamma_(0),
+    collisionResolutionSteps_(1),
+    moving_(cloud.mesh().boundaryMesh().size(), false)
+{
+    using namespace contactCoeffs;
+    const dictionary& coeffs = this->coeffDict();
+
+    const scalar Ew =
+        readBounded(coeffs, "youngsModulus", 0, false, VGREAT, true);
+    const scalar nuw =
+        readBounded(coeffs, "poissonsRatio", -1, false, 0.5, false);
+    const scalar e = readBounded(coeffs, "restitution", 0, false, 1, true);
+    mu_ = readBounded(coeffs, "frictionCoefficient", 0, true, VGREAT, true);
+    muR_ = readBounded(coeffs, "rollingFriction", 0, true, VGREAT, true);
+    gamma_ =
+        readBoundedOrDefault
+        (
+            coeffs, "surfaceEnergy", 0, 0, true, VGREAT, true
+        );
+    collisionResolutionSteps_ =
+        readBounded(coeffs, "collisionResolutionSteps", 0, false, VGREAT, true);
+
+    // The particle's moduli, checked in the cloud's constantProperties
+    const dictionary& constProps =
+        this->owner().particleProperties().subDict("constantProperties");
+    const scalar Ep =
+        readBounded(constProps, "youngsModulus", 0, false, VGREAT, true);
+    const scalar nup =
+        readBounded(constProps, "poissonsRatio", -1, false, 0.5, false);
+
+    Estar_ = JKRContactLaw::Estar(Ep, nup, Ew, nuw);
+    Gstar_ = JKRContactLaw::Gstar(Ep, nup, Ew, nuw);
+    beta_ = JKRContactLaw::beta(e);
+
+    const wordRes movingNames
+    (
+        coeffs.lookupOrDefault<wordRes>("movingWalls", wordRes())
+    );
+    const polyBoundaryMesh& patches = cloud.mesh().boundaryMesh();
+    forAll(patches, patchi)
+    {
+        moving_[patchi] = movingNames.match(patches[patchi].name());
+    }
+
+    Info<< "    " << typeName << ": E* = " << Estar_ << " Pa, G* = " << Gstar_
+        << " Pa, beta = " << beta_ << ", wall surfaceEnergy = " << gamma_
+        << " J/m2, moving walls " << movingNames << nl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::scalar Foam::WallHertzMindlin<CloudType>::pREff
+(
+    const typename CloudType::parcelType& p
+) const
+{
+    const scalar r = 0.5*p.d();
+
+    if (gamma_ <= 0)
+    {
+        return r;
+    }
+
+    return r - JKRContactLaw::separationOverlap(r, Estar_, gamma_);
+}
+
+
+template<class CloudType>
+Foam::label Foam::WallHertzMindlin<CloudType>::nSubCycles() const
+{
+    if (!this->owner().size())
+    {
+        return 1;
+    }
+
+    scalar rMin = VGREAT;
+    scalar rhoMax = 0;
+    scalar UMagMax = 0;
+
+    for (const typename CloudType::parcelType& p : this->owner())
+    {
+        const scalar r = 0.5*p.d();
+        rMin = min(r, rMin);
+        rhoMax = max(p.rho(), rhoMax);
+        UMagMax = max(mag(p.U()) + mag(p.omega())*r, UMagMax);
+    }
+
+    // Hertz impact time on the wall, R* = r, m* = m
+    const scalar dtHertz =
+        5.429675*rMin
+       *pow(rhoMax/(Estar_*sqrt(UMagMax) + VSMALL), 0.4)
+       /collisionResolutionSteps_;
+
+    return ceil(this->owner().time().deltaTValue()/dtHertz);
+}
+
+
+template<class CloudType>
+void Foam::WallHertzMindlin<CloudType>::evaluateWall
+(
+    typename CloudType::parcelType& p,
+    const List<point>& flatSitePoints,
+    const List<WallSiteData<vector>>& flatSiteData,
+    const List<point>& sharpSitePoints,
+    const List<WallSiteData<vector>>& sharpSiteData
+) const
+{
+    forAll(flatSitePoints, i)
+    {
+        evaluateSite(p, flatSitePoints[i], flatSiteData[i]);
+    }
+
+    forAll(sharpSitePoints, i)
+    {
+        evaluateSite(p, sharpSitePoints[i], sharpSiteData[i]);
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,171 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+-------------------------------------------------------------------------------
+Class
+    Foam::WallHertzMindlin
+
+Group
+    fbald cohesiveContact
+
+Description
+    Particle-wall Hertz-Mindlin contact (paper section 2.2: the wall is a
+    body of infinite mass and radius, so m* = m_i and R* = R_i), with
+    optional JKR wall cohesion (surfaceEnergy, default 0 as in the paper).
+    The scalar law, damping, friction and rolling are those of
+    PairHertzMindlinJKR (see JKRContactLaw.H). A cohesive wall contact
+    carries tension until the JKR separation overlap and is then released:
+    its wall collision record is dropped and no force acts beyond it.
+
+    The wall velocity is the wall's own motion, never the gas velocity of a
+    non-wall boundary: it is zero on every wall patch except those listed in
+    movingWalls, which take it from the gas velocity of the patch. That is
+    the wall velocity wherever the gas sees a no-slip moving wall
+    (movingWallVelocity on a moving mesh: the normal velocity of the wall
+    from the mesh motion flux; tangential wall motion enters only if the gas
+    condition carries it).
+
+Usage
+    In pairCollisionCoeffs of constant/kinematicCloudProperties:
+    \verbatim
+    wallModel   wallHertzMindlin;
+
+    wallHertzMindlinCoeffs
+    {
+        youngsModulus       1e5;    // E of the wall [Pa], > 0
+        poissonsRatio       0.3;    // nu of the wall, in (-1, 0.5)
+        restitution         0.9;    // e, in (0, 1]
+        frictionCoefficient 0.3;    // mu, >= 0
+        rollingFriction     0.01;   // mu_r, >= 0
+        surfaceEnergy       0;      // optional gamma of eq 11, default 0
+        collisionResolutionSteps 12; // Hertz impact, > 0
+        movingWalls         (vibratingWall);  // optional, default ()
+    }
+    \endverbatim
+    The particle's E and nu are youngsModulus and poissonsRatio of the
+    cloud's constantProperties.
+
+SourceFiles
+    WallHertzMindlin.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef WallHertzMindlin_H
+#define WallHertzMindlin_H
+
+#include "WallModel.H"
+#include "boolList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class WallHertzMindlin Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class WallHertzMindlin
+:
+    public WallModel<CloudType>
+{
+    // Private data
+
+        //- Equivalent moduli of particle and wall
+        scalar Estar_;
+        scalar Gstar_;
+
+        //- Damping factor beta of the restitution
+        scalar beta_;
+
+        //- Sliding and rolling friction coefficients
+        scalar mu_;
+        scalar muR_;
+
+        //- Wall surface energy gamma of eq 11
+        scalar gamma_;
+
+        //- Steps per Hertz impact for the sub-cycle count
+        scalar collisionResolutionSteps_;
+
+        //- Per patch: does the wall move (velocity from the gas patch)?
+        boolList moving_;
+
+
+    // Private Member Functions
+
+        //- Evaluate one wall site
+        void evaluateSite
+        (
+            typename CloudType::parcelType& p,
+            const point& site,
+            const WallSiteData<vector>& data
+        ) const;
+
+
+protected:
+
+    // Protected Member Functions
+
+        //- Velocity of the wall at a site
+        virtual vector wallVelocity(const WallSiteData<vector>& data) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("wallHertzMindlin");
+
+
+    // Constructors
+
+        //- Construct from dictionary
+        WallHertzMindlin(const dictionary& dict, CloudType& cloud);
+
+
+    //- Destructor
+    virtual ~WallHertzMindlin() = default;
+
+
+    // Member Functions
+
+        //- Search radius for wall sites: the radius, plus the JKR
+        //  separation distance when the wall is cohesive
+        virtual scalar pREff(const typename CloudType::parcelType& p) const;
+
+        //- The model sub-cycles the collision step
+        virtual bool controlsTimestep() const
+        {
+            return true;
+        }
+
+        //- Sub-cycles for the Hertz impact on the wall
+        virtual label nSubCycles() const;
+
+        //- Evaluate the wall interaction of a parcel
+        virtual void evaluateWall
+        (
+            typename CloudType::parcelType& p,
+            const List<point>& flatSitePoints,
+            const List<WallSiteData<vector>>& flatSiteData,
+            const List<point>& sharpSitePoints,
+            const List<WallSiteData<vector>>& sharpSiteData
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "WallHertzMindlin.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,24 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+-------------------------------------------------------------------------------
+Description
+    Registers fbald's collision sub-models for the solver's cloud type,
+    basicKinematicCollidingCloud, in the selection tables that live in
+    liblagrangianIntermediate:
+        pairHertzMindlinJKR   (PairModel)
+        wallHertzMindlin      (WallModel)
+
+\*---------------------------------------------------------------------------*/
+
+#include "basicKinematicCollidingCloud.H"
+
+#include "PairHertzMindlinJKR.H"
+#include "WallHertzMindlin.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+makePairModelType(PairHertzMindlinJKR, basicKinematicCollidingCloud);
+makeWallModelType(WallHertzMindlin, basicKinematicCollidingCloud);
+
+
+// ************************************************************************* //
