@@ -143,6 +143,12 @@ Foam::WallHertzMindlin<CloudType>::WallHertzMindlin
     Gstar_ = JKRContactLaw::Gstar(Ep, nup, Ew, nuw);
     beta_ = JKRContactLaw::beta(e);
 
+    // The sites carry the values of the field named by pairCollisionCoeffs
+    // entry U: a wall-velocity field (e.g. the solver's Uwall) is the wall
+    // velocity everywhere; the gas velocity only on the movingWalls
+    const word UName(dict.lookupOrDefault<word>("U", word("U")));
+    const bool wallVelocityField = (UName != cloud.U().name());
+
     const wordRes movingNames
     (
         coeffs.lookupOrDefault<wordRes>("movingWalls", wordRes())
@@ -150,12 +156,15 @@ Foam::WallHertzMindlin<CloudType>::WallHertzMindlin
     const polyBoundaryMesh& patches = cloud.mesh().boundaryMesh();
     forAll(patches, patchi)
     {
-        moving_[patchi] = movingNames.match(patches[patchi].name());
+        moving_[patchi] =
+            wallVelocityField || movingNames.match(patches[patchi].name());
     }
 
     Info<< "    " << typeName << ": E* = " << Estar_ << " Pa, G* = " << Gstar_
         << " Pa, beta = " << beta_ << ", wall surfaceEnergy = " << gamma_
-        << " J/m2, moving walls " << movingNames << nl;
+        << " J/m2, wall velocity from field " << UName
+        << (wallVelocityField ? " on every wall" : " on the movingWalls ")
+        << (wallVelocityField ? wordRes() : movingNames) << nl;
 }
 
 

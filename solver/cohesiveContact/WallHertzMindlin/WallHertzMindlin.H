@@ -16,13 +16,16 @@ Description
     carries tension until the JKR separation overlap and is then released:
     its wall collision record is dropped and no force acts beyond it.
 
-    The wall velocity is the wall's own motion, never the gas velocity of a
-    non-wall boundary: it is zero on every wall patch except those listed in
-    movingWalls, which take it from the gas velocity of the patch. That is
-    the wall velocity wherever the gas sees a no-slip moving wall
-    (movingWallVelocity on a moving mesh: the normal velocity of the wall
-    from the mesh motion flux; tangential wall motion enters only if the gas
-    condition carries it).
+    The wall velocity is the wall's own motion, never the gas velocity at an
+    inlet. The wall sites carry the boundary values of the field named by
+    the entry U of pairCollisionCoeffs (default: the gas U):
+    - when U names a wall-velocity field other than the gas velocity (the
+      solver's Uwall: zero on fixed walls, the wall motion on vibrating
+      ones), those values are the wall velocity on every wall;
+    - when U is the gas velocity, the wall velocity is zero on every wall
+      except the movingWalls, which take the gas value of the patch (on a
+      no-slip moving wall, e.g. movingWallVelocity, that is the wall's
+      velocity).
 
 Usage
     In pairCollisionCoeffs of constant/kinematicCloudProperties:
