@@ -59,6 +59,7 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createDynamicFvMesh.H"
     #include "createDyMControls.H"
+    #include "createWallVelocity.H"
     #include "createFields.H"
     #include "createUcf.H"
     #include "initContinuityErrs.H"
