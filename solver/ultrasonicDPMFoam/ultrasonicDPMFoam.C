@@ -32,6 +32,7 @@ Usage
 #include "pimpleControl.H"
 #include "CorrectPhi.H"
 #include "basicKinematicCollidingCloud.H"
+#include "JKRContactLaw.H"
 #include "ultrasonicWallDisplacementPointPatchVectorField.H"
 
 // Upstream's createFields.H names the cloud type through this macro
@@ -101,6 +102,8 @@ int main(int argc, char *argv[])
         muc = rhoc*continuousPhaseTransport.nu();
 
         #include "ultrasonicWallVelocity.H"
+
+        #include "demTimeStepGuard.H"
 
         Info<< "Evolving " << kinematicCloud.name() << endl;
         kinematicCloud.evolve();

@@ -1,0 +1,71 @@
+"""The DEM time-step guard of ultrasonicDPMFoam (demTimeStepGuard.H).
+
+A particle at rest, fluid step 5e-6 s (the paper's): pairHertzMindlinJKR
+sub-cycles to rayleighFraction of the Rayleigh time and runs; the stock
+pairSpringSliderDashpot sizes its single sub-step from the (absent) impact
+speed and the guard stops the run naming both numbers.
+"""
+import math
+import re
+
+import pytest
+
+from fbald.foam import FoamError, run_app
+
+
+def rayleigh(R=20e-6, rho=276.0, E=1e5, nu=0.3):
+    G = E / (2 * (1 + nu))
+    return math.pi * R * math.sqrt(rho / G) / (0.1631 * nu + 0.8766)
+
+
+def set_parameter(case, name, value):
+    p = case / "system" / "caseParameters"
+    s = re.sub(rf"^{name}\s+[^;]*;", f"{name} {value};", p.read_text(),
+               flags=re.M)
+    p.write_text(s)
+
+
+def guard_lines(log):
+    pat = re.compile(r"DEM step: Rayleigh time (\S+) s, collision sub-step "
+                     r"(\S+) s \((\d+) sub-cycles\), ratio (\S+)")
+    return [tuple(map(float, m.groups())) for m in pat.finditer(log.read_text())]
+
+
+def test_jkr_subcycles_to_rayleigh_fraction(case_copy):
+    case = case_copy("contactGuard")
+    run_app("blockMesh", case)
+    log = run_app("ultrasonicDPMFoam", case)
+    lines = guard_lines(log)
+    assert lines
+    tR, dt, n, ratio = lines[-1]
+    print(f"guard: Rayleigh {tR:.6e} s (theory {rayleigh():.6e}),"
+          f" sub-step {dt:.3e} s, {int(n)} sub-cycles, ratio {ratio:.4f}")
+    assert tR == pytest.approx(rayleigh(), rel=1e-9)
+    assert n == math.ceil(5e-6 / (0.2 * rayleigh()))
+    assert ratio == pytest.approx(5e-6 / n / rayleigh(), rel=1e-9)
+    assert ratio <= 0.2
+
+
+def test_stock_model_at_rest_is_stopped(case_copy):
+    case = case_copy("contactGuard")
+    set_parameter(case, "pairModel", "pairSpringSliderDashpot")
+    run_app("blockMesh", case)
+    with pytest.raises(FoamError) as err:
+        run_app("ultrasonicDPMFoam", case)
+    text = (case / "log.ultrasonicDPMFoam").read_text()
+    m = re.search(r"sub-step (\S+) s is (\S+) of the Rayleigh time step (\S+) s",
+                  text)
+    assert m, str(err.value)
+    dt, ratio, tR = map(float, m.groups())
+    assert dt == pytest.approx(5e-6)
+    assert ratio == pytest.approx(5e-6 / rayleigh(), rel=1e-9)
+    print(f"guard stops stock model at rest: ratio {ratio:.4f}")
+
+
+def test_limit_is_configurable(case_copy):
+    case = case_copy("contactGuard")
+    set_parameter(case, "rayleighFraction", "0.5")
+    set_parameter(case, "maxDEMRayleighRatio", "0.4")
+    run_app("blockMesh", case)
+    with pytest.raises(FoamError):
+        run_app("ultrasonicDPMFoam", case)
