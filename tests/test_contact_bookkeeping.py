@@ -26,6 +26,7 @@ import shutil
 import numpy as np
 import pytest
 
+from fbald.foam import foam_command
 from contact_tools import (D, R, MASS, GAMMA, estar, jkr_a_sep, jkr_delta,
                            jkr_force_of_overlap, overlap_of, parse_rows,
                            run_app, run_driver, write_case)
@@ -229,3 +230,103 @@ def test_contact_state_survives_restart(case):
           f" final overlap {delta[-1]:.3e} m")
     assert np.all(F == 0)
     assert delta[-1] < 10 * D_SEP
+
+
+# ------------------------------------------------------------ decomposed run
+def parse_foam_list(path):
+    """The list of an ascii lagrangian field file as nested Python lists
+    (counted lists N(...) or N{v}, vectors (x y z), numbers)."""
+    text = path.read_text()
+    text = text.split("FoamFile", 1)[1].split("}", 1)[1]
+    text = re.sub(r"//.*", "", text)
+    tokens = re.findall(r"[(){}]|[^\s(){}]+", text)
+    pos = 0
+
+    def value():
+        nonlocal pos
+        tok = tokens[pos]
+        pos += 1
+        if tok == "(":
+            items = []
+            while tokens[pos] != ")":
+                items.append(value())
+            pos += 1
+            return items
+        nxt = tokens[pos] if pos < len(tokens) else None
+        if nxt == "(":
+            return value()
+        if nxt == "{":
+            pos += 1
+            v = value()
+            pos += 1
+            return [v] * int(tok)
+        return float(tok)
+
+    return value()
+
+
+def parcels_at(case, t):
+    """origId -> (rank, position, f, records' origIds, records' origProcs)
+    of the parcels at time t of a decomposed case."""
+    out = {}
+    for rank in (0, 1):
+        kc = case / f"processor{rank}" / t / "lagrangian" / "kinematicCloud"
+        if not kc.is_dir():
+            continue
+        ids = parse_foam_list(kc / "origId")
+        x = [v for v in parse_foam_list(kc / "positions") if isinstance(v, list)]
+        f = parse_foam_list(kc / "f")
+        oid = parse_foam_list(kc / "collisionRecordsPairOrigIdOfOther")
+        oproc = parse_foam_list(kc / "collisionRecordsPairOrigProcOfOther")
+        assert len(ids) == len(x) == len(f) == len(oid) == len(oproc)
+        for i, pid in enumerate(ids):
+            out[int(pid)] = (rank, np.array(x[i]), np.array(f[i]),
+                             [int(v) for v in oid[i]],
+                             [int(v) for v in oproc[i]])
+    return out
+
+
+def test_tensile_contact_survives_processor_crossing(case_copy):
+    """Serial start to 1e-5 s (the driver adds parcels on one rank only),
+    decomposePar at that time (two ranks split at x = 0.4 mm), then the
+    pair drifts across the processor boundary under mpirun -np 2."""
+    case = channel(case_copy("contactPair"), write_every=1000, decompose=True)
+    run_driver(case, {**PARAMS, "endTime": 1e-5}, orbiting_pair(),
+               print_every=PRINT)
+    run_app("decomposePar", case, "-latestTime")
+    set_control(case, startFrom="latestTime")
+    write_case(case, PARAMS, [], print_every=PRINT)
+    proc = foam_command("mpirun -np 2 contactDriver -parallel > log.par 2>&1",
+                        cwd=case, timeout=300)
+    log = (case / "log.par").read_text()
+    assert proc.returncode == 0 and "FOAM FATAL" not in log, log[-3000:]
+
+    times = sorted({p.name for r in (0, 1)
+                    for p in (case / f"processor{r}").glob("[0-9]*")},
+                   key=float)
+    times = [t for t in times if float(t) > 1.5e-5]
+    assert len(times) >= 25
+    ranks, deltas, errs = [], [], []
+    for t in times:
+        p = parcels_at(case, t)
+        assert sorted(p) == [0, 1], t
+        (r0, x0, f0, o0, q0), (r1, x1, f1, o1, q1) = p[0], p[1]
+        # Each parcel keeps one record, naming the other
+        assert (o0, o1, q0, q1) == ([1], [0], [0], [0]), t
+        n = (x1 - x0) / np.linalg.norm(x1 - x0)
+        delta = D - np.linalg.norm(x1 - x0)
+        F = -f0 @ n
+        Fth = jkr_force_of_overlap(delta, RS, ES, GAMMA)
+        assert D_SEP < delta < 1e-10, t
+        assert F < -0.8 * FC, t
+        np.testing.assert_allclose(f1, -f0, rtol=0, atol=1e-12 * FC)
+        ranks.append((r0, r1))
+        deltas.append(delta)
+        errs.append(abs(F / Fth - 1))
+    print(f"decomposed: {len(times)} writes, ranks {ranks[0]} -> {ranks[-1]},"
+          f" straddling at {sum(a != b for a, b in ranks)} writes; overlap "
+          f"{min(deltas):.3e} .. {max(deltas):.3e} m; max rel error vs eqs"
+          f" 11/17 {max(errs):.2e}")
+    assert ranks[0] == (0, 0) and ranks[-1] == (1, 1)
+    assert any(a != b for a, b in ranks)
+    assert max(errs) < 1e-8
