@@ -26,7 +26,8 @@
     reduce(dMin, minOp<scalar>());
     reduce(rhoMax, maxOp<scalar>());
 
-    if (dMin < GREAT)
+    // No collision model (collisionModel none): no DEM step to guard
+    if (dMin < GREAT && kinematicCloud.collision().active())
     {
         const scalar tRayleigh =
             JKRContactLaw::rayleighTime
