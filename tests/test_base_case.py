@@ -98,7 +98,7 @@ def elutriating(tmp_path_factory):
     import shutil
     case = tmp_path_factory.mktemp("elutriation") / "bed"
     shutil.copytree(TEMPLATE, case)
-    set_parameters(case, Lz=2e-3, nz=10, Uinlet=0.4, nParticles=300, endTime=0.008,
+    set_parameters(case, Lz=2e-3, vibratingHeight=1e-3, nzVibrating=5, nzAbove=5, Uinlet=0.4, nParticles=300, endTime=0.008,
                    writeInterval=0.004)
     return case, run_case(case)
 
