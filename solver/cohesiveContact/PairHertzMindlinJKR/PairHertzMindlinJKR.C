@@ -31,6 +31,23 @@ void Foam::PairHertzMindlinJKR<CloudType>::findMinMaxProperties
 }
 
 
+template<class CloudType>
+Foam::scalar Foam::PairHertzMindlinJKR<CloudType>::separationOverlap
+(
+    const scalar Rstar
+) const
+{
+    if (Rstar != sepRstar_)
+    {
+        sepRstar_ = Rstar;
+        sepOverlap_ =
+            JKRContactLaw::separationOverlap(Rstar, Estar_, gamma_);
+    }
+
+    return sepOverlap_;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -51,7 +68,9 @@ Foam::PairHertzMindlinJKR<CloudType>::PairHertzMindlinJKR
     muR_(0),
     gamma_(0),
     collisionResolutionSteps_(1),
-    rayleighFraction_(0.2)
+    rayleighFraction_(0.2),
+    sepRstar_(-1),
+    sepOverlap_(0)
 {
     using namespace contactCoeffs;
     const dictionary& coeffs = this->coeffDict();
@@ -152,9 +171,23 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
     const vector r_AB = pA.position() - pB.position();
     const scalar rA = 0.5*pA.d();
     const scalar rB = 0.5*pB.d();
-    const scalar dist = mag(r_AB);
-    const scalar delta = rA + rB - dist;
-    const scalar Rstar = rA*rB/(rA + rB);
+    const scalar rSum = rA + rB;
+    const scalar Rstar = rA*rB/rSum;
+    const scalar distSqr = magSqr(r_AB);
+
+    // Separated pairs, most of the candidates, leave on the squared
+    // distance, before any root: beyond (rA + rB)^2 without cohesion, beyond
+    // (rA + rB - delta_sep)^2 with it
+    if (distSqr > sqr(rSum))
+    {
+        if (gamma_ <= 0 || distSqr >= sqr(rSum - separationOverlap(Rstar)))
+        {
+            return;
+        }
+    }
+
+    const scalar dist = sqrt(distSqr);
+    const scalar delta = rSum - dist;
 
     if (delta < 0)
     {
@@ -163,7 +196,7 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
         if
         (
             gamma_ <= 0
-         || delta <= JKRContactLaw::separationOverlap(Rstar, Estar_, gamma_)
+         || delta <= separationOverlap(Rstar)
          || !pA.collisionRecords().checkPairRecord(pB.origProc(), pB.origId())
         )
         {

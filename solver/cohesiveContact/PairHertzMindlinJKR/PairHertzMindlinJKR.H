@@ -127,6 +127,11 @@ class PairHertzMindlinJKR
         //- Largest collision sub-step as a fraction of the Rayleigh time
         scalar rayleighFraction_;
 
+        //- Last R* asked and its JKR separation overlap (a monodisperse
+        //  bed asks for one R* only, so the cbrt is taken once)
+        mutable scalar sepRstar_;
+        mutable scalar sepOverlap_;
+
 
     // Private Member Functions
 
@@ -137,6 +142,9 @@ class PairHertzMindlinJKR
             scalar& rhoMax,
             scalar& UMagMax
         ) const;
+
+        //- JKR separation overlap (<= 0) of a pair of reduced radius R*
+        scalar separationOverlap(const scalar Rstar) const;
 
 
 public:
