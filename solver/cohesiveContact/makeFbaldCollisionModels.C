@@ -7,6 +7,7 @@ Description
     liblagrangianIntermediate:
         pairHertzMindlinJKR   (PairModel)
         wallHertzMindlin      (WallModel)
+        binnedCollision       (CollisionModel)
 
 \*---------------------------------------------------------------------------*/
 
@@ -14,11 +15,13 @@ Description
 
 #include "PairHertzMindlinJKR.H"
 #include "WallHertzMindlin.H"
+#include "BinnedCollision.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 makePairModelType(PairHertzMindlinJKR, basicKinematicCollidingCloud);
 makeWallModelType(WallHertzMindlin, basicKinematicCollidingCloud);
+makeCollisionModelType(BinnedCollision, basicKinematicCollidingCloud);
 
 
 // ************************************************************************* //

@@ -1,0 +1,727 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+\*---------------------------------------------------------------------------*/
+
+#include "BinnedCollision.H"
+#include "PairModel.H"
+#include "WallModel.H"
+#include "wallPolyPatch.H"
+#include "volFields.H"
+#include "contactCoeffs.H"
+
+#include <algorithm>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace binnedCollisionDetail
+{
+
+//- pairCollision's rules for flat sites: a site whose wall normal is
+//  aligned within this cosine is flat; flat duplicates are discarded
+//  within this fraction of the radius
+static const scalar cosPhiMinFlatWall = 1 - SMALL;
+static const scalar flatWallDuplicateExclusion = sqrt(3*SMALL);
+
+//- A uniform grid of bins over a box
+struct binGrid
+{
+    point origin;
+    vector width;
+    label n[3];
+
+    binGrid(const boundBox& bb, const scalar minWidth, const label maxBins)
+    :
+        origin(bb.min())
+    {
+        const vector span = bb.span();
+        scalar w = minWidth;
+        for (;;)
+        {
+            label total = 1;
+            for (direction d = 0; d < 3; ++d)
+            {
+                n[d] = max(label(1), label(span[d]/w));
+                total *= n[d];
+            }
+            if (total <= maxBins)
+            {
+                break;
+            }
+            w *= 1.25;
+        }
+        for (direction d = 0; d < 3; ++d)
+        {
+            width[d] = max(span[d]/n[d], w);
+        }
+    }
+
+    label index(const scalar x, const direction d) const
+    {
+        const label i = label(floor((x - origin[d])/width[d]));
+        return min(max(i, label(0)), n[d] - 1);
+    }
+
+    label size() const
+    {
+        return n[0]*n[1]*n[2];
+    }
+
+    label bin(const label i, const label j, const label k) const
+    {
+        return i + n[0]*(j + n[1]*k);
+    }
+};
+
+} // End namespace binnedCollisionDetail
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+bool Foam::BinnedCollision<CloudType>::nearDuplicate
+(
+    const UList<point>& points,
+    const point& pt,
+    const scalar rangeSqr
+)
+{
+    for (const point& q : points)
+    {
+        if (magSqr(q - pt) < rangeSqr)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+template<class CloudType>
+bool Foam::BinnedCollision<CloudType>::nearDuplicate
+(
+    const UList<point>& points,
+    const point& pt,
+    const UList<scalar>& rangeSqr
+)
+{
+    forAll(points, i)
+    {
+        if (magSqr(points[i] - pt) < rangeSqr[i])
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::checkSizes() const
+{
+    scalar dMax = 0;
+    for (const parcelType* pPtr : parcels_)
+    {
+        dMax = max(dMax, pPtr->d());
+    }
+
+    if (dMax > maxInteractionDistance_)
+    {
+        FatalIOErrorInFunction(this->coeffDict())
+            << "Entry 'maxInteractionDistance' = " << maxInteractionDistance_
+            << " is below the largest particle diameter " << dMax
+            << " in " << this->coeffDict().name() << exit(FatalIOError);
+    }
+}
+
+
+template<class CloudType>
+bool Foam::BinnedCollision<CloudType>::gatherParcels()
+{
+    bool same = (parcels_.size() == this->owner().size());
+
+    label i = 0;
+    if (same)
+    {
+        for (parcelType& p : this->owner())
+        {
+            if (parcels_[i] != &p || origIds_[i] != p.origId())
+            {
+                same = false;
+                break;
+            }
+            positions_[i] = p.position();
+            p.f() = Zero;
+            p.torque() = Zero;
+            ++i;
+        }
+    }
+
+    if (!same)
+    {
+        const label n = this->owner().size();
+        parcels_.setSize(n);
+        origIds_.setSize(n);
+        positions_.setSize(n);
+
+        i = 0;
+        for (parcelType& p : this->owner())
+        {
+            parcels_[i] = &p;
+            origIds_[i] = p.origId();
+            positions_[i] = p.position();
+            p.f() = Zero;
+            p.torque() = Zero;
+            ++i;
+        }
+    }
+
+    return same;
+}
+
+
+template<class CloudType>
+bool Foam::BinnedCollision<CloudType>::needsRebuild() const
+{
+    scalar maxDispSqr = 0;
+    forAll(positions_, i)
+    {
+        maxDispSqr = max(maxDispSqr, magSqr(positions_[i] - buildPositions_[i]));
+    }
+
+    scalar maxWallDispSqr = 0;
+    const pointField& points = this->owner().mesh().points();
+    forAll(wallPointLabels_, i)
+    {
+        maxWallDispSqr =
+            max
+            (
+                maxWallDispSqr,
+                magSqr(points[wallPointLabels_[i]] - buildWallPoints_[i])
+            );
+    }
+
+    return sqrt(maxDispSqr) + sqrt(maxWallDispSqr) > 0.5*skin_;
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::buildLists()
+{
+    using binnedCollisionDetail::binGrid;
+
+    checkSizes();
+
+    const polyMesh& mesh = this->owner().mesh();
+    const label nParcels = parcels_.size();
+    const scalar listRange = maxInteractionDistance_ + skin_;
+    const scalar listRangeSqr = sqr(listRange);
+
+    buildPositions_ = positions_;
+
+    // Bins over the mesh and the parcels
+    boundBox bb(mesh.points(), false);
+    if (nParcels)
+    {
+        bb.add(positions_);
+    }
+    const binGrid grid(bb, binSize_, max(label(64)*nParcels, label(100000)));
+    const label nBins = grid.size();
+
+    labelList parcelBin(nParcels);
+    labelList binStart(nBins + 1, Zero);
+    forAll(positions_, i)
+    {
+        const point& x = positions_[i];
+        parcelBin[i] =
+            grid.bin(grid.index(x.x(), 0), grid.index(x.y(), 1), grid.index(x.z(), 2));
+        ++binStart[parcelBin[i] + 1];
+    }
+    for (label b = 0; b < nBins; ++b)
+    {
+        binStart[b + 1] += binStart[b];
+    }
+    labelList binParcels(nParcels);
+    {
+        labelList cursor(SubList<label>(binStart, nBins));
+        forAll(parcelBin, i)
+        {
+            binParcels[cursor[parcelBin[i]]++] = i;
+        }
+    }
+
+    // Half neighbour list: j > i within the list range
+    pairStart_.setSize(nParcels + 1);
+    pairNeighbours_.clear();
+    forAll(positions_, i)
+    {
+        pairStart_[i] = pairNeighbours_.size();
+        const point& x = positions_[i];
+        const label bi = grid.index(x.x(), 0);
+        const label bj = grid.index(x.y(), 1);
+        const label bk = grid.index(x.z(), 2);
+
+        for (label k = max(bk - 1, 0); k <= min(bk + 1, grid.n[2] - 1); ++k)
+        {
+            for (label j = max(bj - 1, 0); j <= min(bj + 1, grid.n[1] - 1); ++j)
+            {
+                for
+                (
+                    label ii = max(bi - 1, 0);
+                    ii <= min(bi + 1, grid.n[0] - 1);
+                    ++ii
+                )
+                {
+                    const label b = grid.bin(ii, j, k);
+                    for (label s = binStart[b]; s < binStart[b + 1]; ++s)
+                    {
+                        const label other = binParcels[s];
+                        if
+                        (
+                            other > i
+                         && magSqr(positions_[other] - x) < listRangeSqr
+                        )
+                        {
+                            pairNeighbours_.append(other);
+                        }
+                    }
+                }
+            }
+        }
+
+        // Ascending order: the parcels are visited in memory order
+        SubList<label> row
+        (
+            pairNeighbours_,
+            pairNeighbours_.size() - pairStart_[i],
+            pairStart_[i]
+        );
+        std::sort(row.begin(), row.end());
+    }
+    pairStart_[nParcels] = pairNeighbours_.size();
+
+    // Wall faces as pairCollision takes them
+    wallFaces_.clear();
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (isA<wallPolyPatch>(patch))
+        {
+            const scalarField areaFraction(patch.areaFraction());
+            forAll(areaFraction, facei)
+            {
+                if (areaFraction[facei] > 0.5)
+                {
+                    wallFaces_.append(facei + patch.start());
+                }
+            }
+        }
+    }
+
+    {
+        labelHashSet wallPoints;
+        for (const label facei : wallFaces_)
+        {
+            wallPoints.insert(mesh.faces()[facei]);
+        }
+        wallPointLabels_ = wallPoints.sortedToc();
+        buildWallPoints_ = pointField(mesh.points(), wallPointLabels_);
+    }
+
+    // Candidate wall faces of each parcel: within its effective radius plus
+    // the skin at the build
+    scalarList reach(nParcels);
+    scalar reachMax = 0;
+    forAll(parcels_, i)
+    {
+        reach[i] = wallModel_->pREff(*parcels_[i]) + skin_;
+        reachMax = max(reachMax, reach[i]);
+    }
+
+    DynamicList<labelPair> candidates;
+    for (const label facei : wallFaces_)
+    {
+        const face& f = mesh.faces()[facei];
+        boundBox fbb(mesh.points(), f, false);
+        const point lo = fbb.min() - vector::uniform(reachMax);
+        const point hi = fbb.max() + vector::uniform(reachMax);
+
+        for (label k = grid.index(lo.z(), 2); k <= grid.index(hi.z(), 2); ++k)
+        {
+            for (label j = grid.index(lo.y(), 1); j <= grid.index(hi.y(), 1); ++j)
+            {
+                for
+                (
+                    label ii = grid.index(lo.x(), 0);
+                    ii <= grid.index(hi.x(), 0);
+                    ++ii
+                )
+                {
+                    const label b = grid.bin(ii, j, k);
+                    for (label s = binStart[b]; s < binStart[b + 1]; ++s)
+                    {
+                        const label i = binParcels[s];
+                        const pointHit nearest =
+                            f.nearestPoint(positions_[i], mesh.points());
+                        if (nearest.distance() < reach[i])
+                        {
+                            candidates.append(labelPair(i, facei));
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    wallStart_.setSize(nParcels + 1);
+    wallStart_ = 0;
+    for (const labelPair& c : candidates)
+    {
+        ++wallStart_[c.first() + 1];
+    }
+    for (label i = 0; i < nParcels; ++i)
+    {
+        wallStart_[i + 1] += wallStart_[i];
+    }
+    wallNeighbours_.setSize(candidates.size());
+    {
+        labelList cursor(SubList<label>(wallStart_, nParcels));
+        // The faces were visited in ascending order, so each row is sorted
+        for (const labelPair& c : candidates)
+        {
+            wallNeighbours_[cursor[c.first()]++] = c.second();
+        }
+    }
+
+    valid_ = true;
+    ++nBuilds_;
+
+    if (debug)
+    {
+        Info<< "    " << typeName << ": list build " << nBuilds_
+            << " at sub-step " << nSteps_ << ": " << nParcels << " parcels, "
+            << pairNeighbours_.size() << " listed pairs, "
+            << wallNeighbours_.size() << " parcel-wall face candidates, "
+            << nBins << " bins" << endl;
+    }
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::pairInteraction()
+{
+    const scalar rangeSqr = sqr(maxInteractionDistance_);
+    const PairModel<CloudType>& pairModel = pairModel_();
+
+    const label nParcels = parcels_.size();
+    for (label i = 0; i < nParcels; ++i)
+    {
+        const point& x = positions_[i];
+        parcelType& pA = *parcels_[i];
+
+        for (label s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
+        {
+            const label j = pairNeighbours_[s];
+            if (magSqr(positions_[j] - x) <= rangeSqr)
+            {
+                pairModel.evaluatePair(pA, *parcels_[j]);
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::wallInteraction()
+{
+    using namespace binnedCollisionDetail;
+
+    const polyMesh& mesh = this->owner().mesh();
+    const faceList& faces = mesh.faces();
+    const pointField& points = mesh.points();
+    const vectorField& faceAreas = mesh.faceAreas();
+    const labelList& patchID = mesh.boundaryMesh().patchID();
+    const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
+
+    DynamicList<point> flatSitePoints;
+    DynamicList<scalar> flatSiteExclusionDistancesSqr;
+    DynamicList<WallSiteData<vector>> flatSiteData;
+    DynamicList<point> otherSitePoints;
+    DynamicList<scalar> otherSiteDistances;
+    DynamicList<WallSiteData<vector>> otherSiteData;
+    DynamicList<point> sharpSitePoints;
+    DynamicList<scalar> sharpSiteExclusionDistancesSqr;
+    DynamicList<WallSiteData<vector>> sharpSiteData;
+
+    const label nParcels = parcels_.size();
+    for (label i = 0; i < nParcels; ++i)
+    {
+        if (wallStart_[i] == wallStart_[i + 1])
+        {
+            continue;
+        }
+
+        parcelType& p = *parcels_[i];
+        const point& pos = positions_[i];
+        const scalar r = wallModel_->pREff(p);
+
+        flatSitePoints.clear();
+        flatSiteExclusionDistancesSqr.clear();
+        flatSiteData.clear();
+        otherSitePoints.clear();
+        otherSiteDistances.clear();
+        otherSiteData.clear();
+        sharpSitePoints.clear();
+        sharpSiteExclusionDistancesSqr.clear();
+        sharpSiteData.clear();
+
+        for (label s = wallStart_[i]; s < wallStart_[i + 1]; ++s)
+        {
+            const label facei = wallNeighbours_[s];
+            const pointHit nearest = faces[facei].nearestPoint(pos, points);
+
+            if (nearest.distance() >= r)
+            {
+                continue;
+            }
+
+            const point& nearPt = nearest.rawPoint();
+            const vector normal(normalised(faceAreas[facei]));
+            const vector pW(normalised(nearPt - pos));
+            const scalar alignment = normal & pW;
+
+            const label patchi = patchID[facei - mesh.nInternalFaces()];
+            const label patchFacei =
+                facei - mesh.boundaryMesh()[patchi].start();
+
+            const WallSiteData<vector> data
+            (
+                patchi,
+                U.boundaryField()[patchi][patchFacei]
+            );
+
+            if (alignment > cosPhiMinFlatWall)
+            {
+                // A flat contact on the edge of two faces counts once
+                if
+                (
+                    !nearDuplicate
+                    (
+                        flatSitePoints,
+                        nearPt,
+                        sqr(r*flatWallDuplicateExclusion)
+                    )
+                )
+                {
+                    flatSitePoints.append(nearPt);
+                    flatSiteExclusionDistancesSqr.append
+                    (
+                        sqr(r) - sqr(nearest.distance())
+                    );
+                    flatSiteData.append(data);
+                }
+            }
+            else
+            {
+                otherSitePoints.append(nearPt);
+                otherSiteDistances.append(nearest.distance());
+                otherSiteData.append(data);
+            }
+        }
+
+        // The other sites, nearest first: sharp unless within reach of a
+        // flat site or of a sharp site already taken
+        const labelList order(sortedOrder(otherSiteDistances));
+
+        for (const label k : order)
+        {
+            const point& otherPt = otherSitePoints[k];
+
+            if
+            (
+                !nearDuplicate
+                (
+                    flatSitePoints,
+                    otherPt,
+                    flatSiteExclusionDistancesSqr
+                )
+             && !nearDuplicate
+                (
+                    sharpSitePoints,
+                    otherPt,
+                    sharpSiteExclusionDistancesSqr
+                )
+            )
+            {
+                sharpSitePoints.append(otherPt);
+                sharpSiteExclusionDistancesSqr.append
+                (
+                    sqr(r) - sqr(otherSiteDistances[k])
+                );
+                sharpSiteData.append(otherSiteData[k]);
+            }
+        }
+
+        wallModel_->evaluateWall
+        (
+            p,
+            flatSitePoints,
+            flatSiteData,
+            sharpSitePoints,
+            sharpSiteData
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::BinnedCollision<CloudType>::BinnedCollision
+(
+    const dictionary& dict,
+    CloudType& owner
+)
+:
+    CollisionModel<CloudType>(dict, owner, typeName),
+    pairModel_(nullptr),
+    wallModel_(nullptr),
+    maxInteractionDistance_(0),
+    skin_(0),
+    binSize_(0),
+    UName_(this->coeffDict().template lookupOrDefault<word>("U", word("U"))),
+    valid_(false),
+    nSteps_(0),
+    nBuilds_(0)
+{
+    using namespace contactCoeffs;
+    const dictionary& coeffs = this->coeffDict();
+
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << typeName << " runs serial only: parcels across processor "
+            << "boundaries are not exchanged. Use pairCollision for a "
+            << "decomposed run." << exit(FatalError);
+    }
+
+    maxInteractionDistance_ =
+        readBounded(coeffs, "maxInteractionDistance", 0, false, VGREAT, true);
+    skin_ =
+        readBoundedOrDefault
+        (
+            coeffs, "skin", 0.1*maxInteractionDistance_, 0, true, VGREAT, true
+        );
+
+    const scalar minBin = maxInteractionDistance_ + skin_;
+    binSize_ = minBin;
+    if (coeffs.found("binSize"))
+    {
+        binSize_ = coeffs.get<scalar>("binSize");
+        if (binSize_ < minBin)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'binSize' = " << binSize_ << " is below "
+                << "maxInteractionDistance + skin = " << minBin
+                << " (itself at least the particle diameter): the bins "
+                << "around a parcel would miss neighbours, in "
+                << coeffs.name() << exit(FatalIOError);
+        }
+    }
+
+    pairModel_.reset(PairModel<CloudType>::New(coeffs, this->owner()).ptr());
+    wallModel_.reset(WallModel<CloudType>::New(coeffs, this->owner()).ptr());
+
+    Info<< "    " << typeName << ": maxInteractionDistance = "
+        << maxInteractionDistance_ << " m, skin = " << skin_
+        << " m, bin size >= " << binSize_ << " m, wall data from field "
+        << UName_ << nl;
+}
+
+
+template<class CloudType>
+Foam::BinnedCollision<CloudType>::BinnedCollision
+(
+    const BinnedCollision<CloudType>& cm
+)
+:
+    CollisionModel<CloudType>(cm),
+    pairModel_(nullptr),
+    wallModel_(nullptr),
+    maxInteractionDistance_(cm.maxInteractionDistance_),
+    skin_(cm.skin_),
+    binSize_(cm.binSize_),
+    UName_(cm.UName_),
+    valid_(false),
+    nSteps_(0),
+    nBuilds_(0)
+{
+    // The pair and wall models cannot be cloned
+    NotImplemented;
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::BinnedCollision<CloudType>::~BinnedCollision()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::label Foam::BinnedCollision<CloudType>::nSubCycles() const
+{
+    label nSubCycles = 1;
+
+    if (pairModel_->controlsTimestep())
+    {
+        nSubCycles =
+            max
+            (
+                nSubCycles,
+                returnReduce(pairModel_->nSubCycles(), maxOp<label>())
+            );
+    }
+
+    if (wallModel_->controlsTimestep())
+    {
+        nSubCycles =
+            max
+            (
+                nSubCycles,
+                returnReduce(wallModel_->nSubCycles(), maxOp<label>())
+            );
+    }
+
+    return nSubCycles;
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::collide()
+{
+    const bool sameParcels = gatherParcels();
+
+    if (!valid_ || !sameParcels || needsRebuild())
+    {
+        buildLists();
+    }
+
+    pairInteraction();
+
+    wallInteraction();
+
+    // Records not touched this sub-step expire, as in pairCollision
+    for (parcelType& p : this->owner())
+    {
+        p.collisionRecords().update();
+    }
+
+    ++nSteps_;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,250 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+-------------------------------------------------------------------------------
+Class
+    Foam::BinnedCollision
+
+Group
+    fbald cohesiveContact
+
+Description
+    A collision model for the colliding cloud with the candidate search of
+    the fast DEM codes, in place of pairCollision's cell-to-cell search. It
+    calls the same pair and wall models (pairHertzMindlinJKR,
+    wallHertzMindlin and the stock ones) unchanged, so the physics is that
+    of pairCollision with the same models.
+
+    - Positions: the Cartesian position of every parcel is computed once a
+      collision sub-step into a contiguous array (pairCollision computes it
+      for each candidate pair from the barycentric coordinates).
+    - Bins: a uniform grid over the mesh bounds with bins no smaller than
+      maxInteractionDistance + skin, so the 27 bins around a parcel's bin
+      hold every parcel within that range.
+    - Verlet lists: a half neighbour list (pairs i < j within
+      maxInteractionDistance + skin) and a list of the wall faces within
+      maxInteractionDistance/2 + skin of each parcel, both in compressed
+      rows (contiguous arrays). They are rebuilt only when the largest
+      parcel displacement since the last build plus the largest wall-point
+      displacement exceeds skin/2, or when parcels were added or removed.
+      Between rebuilds a listed pair is passed to the pair model when its
+      centres are within maxInteractionDistance.
+    - Walls: faces of wall patches (area fraction above 0.5, as
+      pairCollision), nearest points sorted into flat and sharp sites with
+      pairCollision's rules, wall data from the boundary value of the field
+      named by entry U (the project's Uwall), read each sub-step.
+    - Contact history stays in the parcels' collision records (tangential
+      springs, JKR contact state), so it survives rebuilds and restarts;
+      records not touched in a sub-step expire as with pairCollision.
+    - Sub-cycling: as pairCollision, the largest count the pair and wall
+      models ask for.
+
+    Serial only: a decomposed run stops with a FatalError (halo parcels
+    across processor boundaries are not exchanged yet).
+
+Usage
+    In constant/kinematicCloudProperties:
+    \verbatim
+    subModels
+    {
+        collisionModel  binnedCollision;
+
+        binnedCollisionCoeffs
+        {
+            maxInteractionDistance  4.2e-5; // >= largest diameter + the
+                                            // JKR separation overlap
+            skin        4e-6;   // optional, >= 0; default 0.1 x
+                                // maxInteractionDistance
+            binSize     4.6e-5; // optional, >= maxInteractionDistance + skin
+                                // (the default)
+            U           Uwall;  // optional, field of the wall data
+
+            pairModel   pairHertzMindlinJKR;
+            pairHertzMindlinJKRCoeffs { ... }
+
+            wallModel   wallHertzMindlin;
+            wallHertzMindlinCoeffs { ... }
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    BinnedCollision.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef BinnedCollision_H
+#define BinnedCollision_H
+
+#include "CollisionModel.H"
+#include "WallSiteData.H"
+#include "DynamicList.H"
+#include "boundBox.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class CloudType>
+class PairModel;
+
+template<class CloudType>
+class WallModel;
+
+/*---------------------------------------------------------------------------*\
+                      Class BinnedCollision Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class BinnedCollision
+:
+    public CollisionModel<CloudType>
+{
+    // Private typedefs
+
+        typedef typename CloudType::parcelType parcelType;
+
+
+    // Private data
+
+        //- Pair and wall contact models
+        autoPtr<PairModel<CloudType>> pairModel_;
+        autoPtr<WallModel<CloudType>> wallModel_;
+
+        //- Largest centre distance of an interacting pair
+        scalar maxInteractionDistance_;
+
+        //- Verlet skin
+        scalar skin_;
+
+        //- Smallest bin edge
+        scalar binSize_;
+
+        //- Name of the field whose wall values are the wall data
+        word UName_;
+
+        //- The parcels, their origIds and positions this sub-step
+        DynamicList<parcelType*> parcels_;
+        DynamicList<label> origIds_;
+        DynamicList<point> positions_;
+
+        //- Positions at the last build
+        DynamicList<point> buildPositions_;
+
+        //- Half neighbour list in compressed rows
+        DynamicList<label> pairStart_;
+        DynamicList<label> pairNeighbours_;
+
+        //- Candidate wall faces of each parcel in compressed rows
+        DynamicList<label> wallStart_;
+        DynamicList<label> wallNeighbours_;
+
+        //- Wall faces (mesh face labels) and their points at the last build
+        DynamicList<label> wallFaces_;
+        labelList wallPointLabels_;
+        pointField buildWallPoints_;
+
+        //- Parcel ordering of the last build still valid
+        bool valid_;
+
+        //- Number of sub-steps and of list builds
+        label nSteps_;
+        label nBuilds_;
+
+
+    // Private Member Functions
+
+        //- Check the particle sizes against the interaction distance
+        void checkSizes() const;
+
+        //- Gather parcel pointers and positions; false if the set changed
+        bool gatherParcels();
+
+        //- Whether some parcel or wall point moved more than skin/2
+        bool needsRebuild() const;
+
+        //- Build the bins and the pair and wall lists
+        void buildLists();
+
+        //- Evaluate the listed pairs
+        void pairInteraction();
+
+        //- Evaluate the wall sites of every parcel with candidate faces
+        void wallInteraction();
+
+        //- Whether a point lies within the given squared range of one of a
+        //  list of points (a single range, or one per point)
+        static bool nearDuplicate
+        (
+            const UList<point>& points,
+            const point& pt,
+            const scalar rangeSqr
+        );
+
+        static bool nearDuplicate
+        (
+            const UList<point>& points,
+            const point& pt,
+            const UList<scalar>& rangeSqr
+        );
+
+
+public:
+
+    //- Runtime type information
+    TypeName("binnedCollision");
+
+
+    // Constructors
+
+        //- Construct from dictionary
+        BinnedCollision(const dictionary& dict, CloudType& owner);
+
+        //- Construct copy (not implemented: the sub-models are not cloned)
+        BinnedCollision(const BinnedCollision<CloudType>& cm);
+
+        //- Construct and return a clone
+        virtual autoPtr<CollisionModel<CloudType>> clone() const
+        {
+            return autoPtr<CollisionModel<CloudType>>
+            (
+                new BinnedCollision<CloudType>(*this)
+            );
+        }
+
+
+    //- Destructor
+    virtual ~BinnedCollision();
+
+
+    // Member Functions
+
+        //- Number of list builds so far
+        label nBuilds() const
+        {
+            return nBuilds_;
+        }
+
+        //- Number of collision sub-cycles (the pair and wall models ask)
+        virtual label nSubCycles() const;
+
+        //- Evaluate the collisions of one sub-step
+        virtual void collide();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "BinnedCollision.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
