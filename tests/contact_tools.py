@@ -7,6 +7,7 @@ classical Hertz/JKR results, independently of the C++ (no shared code).
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -150,7 +151,8 @@ def parse_rows(log: Path):
     for pid in np.unique(arr[:, 1]).astype(int):
         a = arr[arr[:, 1] == pid]
         out[pid] = dict(t=a[:, 0], x=a[:, 2:5], U=a[:, 5:8], w=a[:, 8:11],
-                        f=a[:, 11:14])
+                        f=a[:, 11:14], nPair=a[:, 14], nWall=a[:, 15],
+                        partners=a[:, 16])
     return out
 
 
@@ -169,3 +171,88 @@ def pair_at(gap, v, d=D, axis=0):
 def overlap_of(rows, d=D):
     r = rows[1]["x"] - rows[0]["x"]
     return d - np.linalg.norm(r, axis=1), r / np.linalg.norm(r, axis=1)[:, None]
+
+
+# ------------------------------------------------------- beds and engines
+STOCK_WALL_COEFFS = """
+        wallSpringSliderDashpotCoeffs
+        {
+            useEquivalentSize   no;
+            collisionResolutionSteps 50;
+            youngsModulus       $wallE;
+            poissonsRatio       $wallNu;
+            alpha               0.12;
+            b                   1.5;
+            mu                  $wallMu;
+            cohesionEnergyDensity 0;
+        }
+"""
+
+
+def bed_case(dest: Path, n: int, box, cells, params: dict, *, gap=0.001,
+             seed=1, u_sd=0.01, wall="wallHertzMindlin", print_every=10**9,
+             gravity=True):
+    """A contactPair copy turned into a box of n parcels: lattice_bed(n, D,
+    box, gap, seed) with seeded normal velocities (sd u_sd per component),
+    walls all round, blockMesh run. Returns dest."""
+    import shutil
+    from fbald.foam import run_app
+    from fbald.packing import lattice_bed
+
+    shutil.copytree(Path(__file__).parent / "cases" / "contactPair", dest)
+    lx, ly, lz = (v / 1e-4 for v in box)
+    bm = dest / "system" / "blockMeshDict"
+    text = bm.read_text()
+    old = "(0 0 0) (4 0 0) (4 4 0) (0 4 0)\n    (0 0 4) (4 0 4) (4 4 4) (0 4 4)"
+    assert old in text
+    text = text.replace(
+        old,
+        f"(0 0 0) ({lx:g} 0 0) ({lx:g} {ly:g} 0) (0 {ly:g} 0)\n"
+        f"    (0 0 {lz:g}) ({lx:g} 0 {lz:g}) ({lx:g} {ly:g} {lz:g}) (0 {ly:g} {lz:g})")
+    text = text.replace("(4 4 4) simpleGrading",
+                        "({} {} {}) simpleGrading".format(*cells))
+    bm.write_text(text)
+    if gravity:
+        g = dest / "constant" / "g"
+        g.write_text(g.read_text().replace("(0 0 0)", "(0 0 -9.81)"))
+    kc = dest / "constant" / "kinematicCloudProperties"
+    text = kc.read_text()
+    text = text.replace("wallModel   wallHertzMindlin;",
+                        f"wallModel   {wall};\n{STOCK_WALL_COEFFS}")
+    kc.write_text(text)
+    xyz = lattice_bed(n, D, box, gap, seed)
+    rng = np.random.default_rng(seed + 1)
+    U = rng.normal(0.0, u_sd, size=xyz.shape)
+    write_case(dest, params, [dict(position=p, U=u) for p, u in zip(xyz, U)],
+               print_every=print_every)
+    run_app("blockMesh", dest)
+    return dest
+
+
+def set_collision_model(case: Path, model: str, debug=False, **coeffs):
+    """Select collisionModel `model` in the case's kinematicCloudProperties.
+    binnedCollisionCoeffs copies pairCollisionCoeffs (same pair and wall
+    models and maxInteractionDistance) plus the given entries."""
+    kc = case / "constant" / "kinematicCloudProperties"
+    text = kc.read_text()
+    text = re.sub(r"collisionModel\s+\w+;", f"collisionModel {model};", text)
+    text = re.sub(r"\n\s*binnedCollisionCoeffs \{[^\n]*\}\n", "\n", text)
+    if model == "binnedCollision":
+        extra = " ".join(f"{k} {_foam_value(v)};" for k, v in coeffs.items())
+        i = text.rindex("cloudFunctions")
+        j = text.rindex("}", 0, i)
+        text = (text[:j] + f"    binnedCollisionCoeffs {{ $pairCollisionCoeffs; {extra} }}\n"
+                + text[j:])
+    kc.write_text(text)
+    cd = case / "system" / "controlDict"
+    text = re.sub(r"\nDebugSwitches \{[^}]*\}\n", "\n", cd.read_text())
+    if debug:
+        text += "\nDebugSwitches { binnedCollision 1; }\n"
+    cd.write_text(text)
+
+
+def set_end_time(case: Path, end_time: float):
+    cp = case / "system" / "caseParameters"
+    text = re.sub(r"^endTime\s+[^;]*;", f"endTime {end_time!r};", cp.read_text(),
+                  flags=re.M)
+    cp.write_text(text)

@@ -23,9 +23,11 @@ Description
         ...
     );
     \endverbatim
-    Each printed row, "P t origId x y z Ux Uy Uz wx wy wz fx fy fz", holds
-    a parcel after a time step, in full precision; f is the contact force
-    of the last collision sub-step.
+    Each printed row, "P t origId x y z Ux Uy Uz wx wy wz fx fy fz nPair
+    nWall sumPartners", holds a parcel after a time step, in full
+    precision; f is the contact force of the last collision sub-step,
+    nPair and nWall the numbers of its pair and wall collision records and
+    sumPartners the sum of the origIds of its pair partners.
 
     -forceCurve: evaluates the scalar JKR law of the library at the
     overlaps of system/forceCurveDict (Estar, Rstar, surfaceEnergy,
@@ -180,6 +182,9 @@ int main(int argc, char *argv[])
                     << ' ' << p.omega().x() << ' ' << p.omega().y()
                     << ' ' << p.omega().z()
                     << ' ' << p.f().x() << ' ' << p.f().y() << ' ' << p.f().z()
+                    << ' ' << p.collisionRecords().pairRecords().size()
+                    << ' ' << p.collisionRecords().wallRecords().size()
+                    << ' ' << sum(p.collisionRecords().pairOrigIdOfOther())
                     << nl;
             }
         }
