@@ -24,12 +24,110 @@ def cmd_packing(args) -> int:
     return 0
 
 
+def cmd_casegen(args) -> int:
+    from .casegen import CaseGenError, generate
+
+    try:
+        written = generate(args.fidelity, args.only, args.force, args.library, args.cases)
+    except CaseGenError as err:
+        print(f"fbald casegen: {err}", file=sys.stderr)
+        return 2
+    for folder in written:
+        print(f"fbald casegen: wrote {folder}")
+    return 0
+
+
+def cmd_scene(args) -> int:
+    from . import checks, scene
+    from .parameters import read_parameters
+
+    case = Path(args.case)
+    try:
+        p = read_parameters(case)
+        checks.check(p)
+    except (OSError, checks.ParameterError) as err:
+        print(f"fbald scene: {case}: {err}", file=sys.stderr)
+        return 2
+    print(scene.report(p, str(case)))
+    return 0
+
+
+def cmd_run(args) -> int:
+    from .run import RunError, case_folders, run_case
+
+    try:
+        folders = case_folders(args.case)
+        for folder in folders:
+            run_case(folder, nprocs=args.np, progress=not args.quiet)
+    except RunError as err:
+        print(f"fbald run: {err}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("fbald run: interrupted; the case wrote its current time: "
+              "run it again to resume", file=sys.stderr)
+        return 130
+    return 0
+
+
+def cmd_monitor(args) -> int:
+    from .monitor import watch
+
+    return watch(Path(args.case), interval=args.interval, once=args.once)
+
+
+def cmd_mesh(args) -> int:
+    from .mesh_gmsh import MeshError, gmsh_mesh
+
+    try:
+        gmsh_mesh(Path(args.case), grading=args.grading)
+    except MeshError as err:
+        print(f"fbald mesh: {err}", file=sys.stderr)
+        return 1
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="fbald", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
+
     p = sub.add_parser("packing", help="write a case's initial particle positions")
     p.add_argument("case", nargs="?", default=".", help="case folder (default: .)")
     p.set_defaults(func=cmd_packing)
+
+    from .casegen import CASES, LIBRARY
+    p = sub.add_parser("casegen", help="write the case library cases/<name>/ from templates/")
+    p.add_argument("--fidelity", choices=("smoke", "quick", "paper"),
+                   help="fidelity level (default: the library's, quick)")
+    p.add_argument("--force", action="store_true",
+                   help="replace case folders that hold results or edits")
+    p.add_argument("--only", action="append", metavar="NAME",
+                   help="generate only this case (repeatable)")
+    p.add_argument("--library", default=str(LIBRARY), help="the case matrix (default: %(default)s)")
+    p.add_argument("--cases", default=str(CASES), help="output folder (default: %(default)s)")
+    p.set_defaults(func=cmd_casegen)
+
+    p = sub.add_parser("scene", help="a case's dimensionless numbers and modelling choices")
+    p.add_argument("case", nargs="?", default=".")
+    p.set_defaults(func=cmd_scene)
+
+    p = sub.add_parser("run", help="run a case (or all of cases/), resuming from its latest time")
+    p.add_argument("case", nargs="+", help="case folders, or 'all'")
+    p.add_argument("-np", type=int, default=1, help="MPI ranks (decomposePar + mpirun)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("monitor", help="show a case's monitors live while it runs")
+    p.add_argument("case", nargs="?", default=".")
+    p.add_argument("--interval", type=float, default=5.0, help="seconds between refreshes")
+    p.add_argument("--once", action="store_true", help="print one table and exit")
+    p.set_defaults(func=cmd_monitor)
+
+    p = sub.add_parser("mesh", help="mesh a case with gmsh (graded toward the vibrating wall)")
+    p.add_argument("case", nargs="?", default=".")
+    p.add_argument("--grading", type=float, default=1.0,
+                   help="last/first cell width ratio across x (>= 1; 1: uniform)")
+    p.set_defaults(func=cmd_mesh)
+
     args = parser.parse_args(argv)
     return args.func(args)
 

@@ -1,6 +1,14 @@
-"""A case's parameters: ``system/caseParameters`` read with PyFoam."""
+"""A case's parameters: ``system/caseParameters`` read with PyFoam.
+
+Reading goes through PyFoam's parser. Writing changes values in place and
+keeps the file's text (comments, alignment, order): PyFoam's own writeFile
+reflows the file and merges comment lines. Each edit replaces the value of
+one top-level ``name value;`` line, and the result is parsed again with
+PyFoam to check that every entry now reads back as set.
+"""
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
@@ -8,17 +16,67 @@ from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 PARAMETERS = Path("system") / "caseParameters"
 
 
-def read_parameters(case: Path | str) -> dict:
-    """Return the case's parameters as a plain dict of Python values."""
-    parsed = ParsedParameterFile(str(Path(case) / PARAMETERS), noHeader=False)
+def parse(path: Path | str) -> dict:
+    """A dictionary file's top-level entries as a plain dict (PyFoam)."""
+    parsed = ParsedParameterFile(str(path), noHeader=False)
     return dict(parsed.content)
 
 
-def set_parameters(case: Path | str, **values) -> None:
-    """Change entries of the case's caseParameters in place (PyFoam)."""
-    parsed = ParsedParameterFile(str(Path(case) / PARAMETERS), noHeader=False)
+def read_parameters(case: Path | str) -> dict:
+    """Return the case's parameters as a plain dict of Python values."""
+    return parse(Path(case) / PARAMETERS)
+
+
+def format_value(value) -> str:
+    """A Python value as an OpenFOAM dictionary value (deterministic)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        return f"{value:.10g}"
+    if isinstance(value, str):
+        return value
+    raise TypeError(f"cannot write {value!r} ({type(value).__name__}) as a dictionary value")
+
+
+def edit_text(text: str, values: dict, name: str = "caseParameters") -> str:
+    """Return ``text`` with the values of its top-level entries replaced.
+
+    Each key must be the first word of exactly one line ``key  value;``
+    (the form caseParameters uses); the spacing before the value is kept
+    where the new value fits, so columns stay aligned.
+    """
     for key, value in values.items():
-        if key not in parsed.content:
-            raise KeyError(f"{key} is not a parameter of {case}")
-        parsed[key] = value
-    parsed.writeFile()
+        line = re.compile(rf"^({re.escape(key)})([ \t]+)([^;\n]*);", re.M)
+        hits = line.findall(text)
+        if len(hits) != 1:
+            raise KeyError(f"{key} is not a parameter of {name}"
+                           if not hits else f"{key} is set {len(hits)} times in {name}")
+        new = format_value(value)
+        text = line.sub(lambda m: f"{m.group(1)}{m.group(2)}{new};", text, count=1)
+    return text
+
+
+def set_parameters(case: Path | str, **values) -> None:
+    """Change entries of the case's caseParameters in place."""
+    write_parameters(Path(case) / PARAMETERS, values)
+
+
+def write_parameters(path: Path | str, values: dict) -> None:
+    """Edit a caseParameters file in place and check it reads back (PyFoam)."""
+    path = Path(path)
+    text = edit_text(path.read_text(), values, path.name)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    try:
+        back = parse(tmp)
+        for key, value in values.items():
+            got = back.get(key)
+            same = (got == value if not isinstance(value, float)
+                    else isinstance(got, (int, float)) and abs(got - value) <= 1e-9 * abs(value))
+            if not same:
+                raise ValueError(f"{key}: wrote {value!r}, PyFoam reads {got!r}")
+        tmp.replace(path)
+    finally:
+        tmp.unlink(missing_ok=True)

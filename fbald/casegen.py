@@ -1,0 +1,228 @@
+"""The case library: templates/library.toml + the template -> cases/<name>/.
+
+Generation is deterministic (same library, same bytes) and safe:
+- every parameter is checked (fbald.checks) before anything is written;
+- each case is written to a temporary folder beside its target and renamed
+  into place, so a failure leaves the old folder as it was;
+- a case folder that holds results or edits (anything that differs from
+  the manifest the generator wrote into it) is only replaced with force.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+import shutil
+import tempfile
+import tomllib
+from pathlib import Path
+
+from . import checks, scene
+from .foam import ROOT
+from .parameters import PARAMETERS, edit_text, parse
+
+LIBRARY = ROOT / "templates" / "library.toml"
+CASES = ROOT / "cases"
+MANIFEST = ".fbald-casegen"
+SCENE = "scene.txt"
+FIDELITIES = ("smoke", "quick", "paper")
+NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+GENERATOR_KEYS = {"template": str, "default_fidelity": str, "stepsPerPeriod": int,
+                  "simulationType": str}
+
+
+class CaseGenError(RuntimeError):
+    """Generation refused: one line saying why."""
+
+
+def load_library(path: Path | str = LIBRARY) -> dict:
+    path = Path(path)
+    try:
+        lib = tomllib.loads(path.read_text())
+    except (OSError, tomllib.TOMLDecodeError) as err:
+        raise CaseGenError(f"library {path}: {err}") from None
+    for key in lib:
+        if key not in ("generator", "fidelity", "cases"):
+            raise CaseGenError(f"library section {key!r}: unknown (allowed: generator, fidelity, cases)")
+    gen = lib.get("generator", {})
+    for key, value in gen.items():
+        kind = GENERATOR_KEYS.get(key)
+        if kind is None:
+            raise CaseGenError(f"generator.{key} = {value!r}: unknown "
+                               f"(allowed: {', '.join(GENERATOR_KEYS)})")
+        if not isinstance(value, kind) or isinstance(value, bool):
+            raise CaseGenError(f"generator.{key} = {value!r}: must be {kind.__name__}")
+    steps = gen.get("stepsPerPeriod", 10)
+    if steps < scene.MIN_STEPS_PER_PERIOD:
+        raise CaseGenError(f"generator.stepsPerPeriod = {steps}: must be an integer >= "
+                           f"{scene.MIN_STEPS_PER_PERIOD}")
+    if gen.get("simulationType", "auto") not in ("auto", "laminar", "RAS"):
+        raise CaseGenError(f"generator.simulationType = {gen['simulationType']!r}: "
+                           "must be one of auto, laminar, RAS")
+    if gen.get("default_fidelity", "quick") not in FIDELITIES:
+        raise CaseGenError(f"generator.default_fidelity = {gen['default_fidelity']!r}: "
+                           f"must be one of {', '.join(FIDELITIES)}")
+    for name in lib.get("fidelity", {}):
+        if name not in FIDELITIES:
+            raise CaseGenError(f"fidelity {name!r}: unknown (allowed: {', '.join(FIDELITIES)})")
+    cases = lib.get("cases", {})
+    if not cases:
+        raise CaseGenError(f"library {path}: no cases")
+    for name, over in cases.items():
+        if not NAME.match(name):
+            raise CaseGenError(f"case name {name!r}: must be a letter then letters, digits, _")
+        if not isinstance(over, dict):
+            raise CaseGenError(f"cases.{name} = {over!r}: must be a table of parameters")
+    return lib
+
+
+def template_dir(lib: dict, library_path: Path) -> Path:
+    name = lib.get("generator", {}).get("template", "fluidizedBed")
+    folder = Path(library_path).parent / name
+    if not (folder / PARAMETERS).is_file():
+        raise CaseGenError(f"generator.template = {name!r}: no {PARAMETERS} in {folder}")
+    return folder
+
+
+def case_parameters(lib: dict, library_path: Path, name: str, fidelity: str) -> dict:
+    """The full, checked parameter set of one case at one fidelity."""
+    gen = lib.get("generator", {})
+    base = parse(template_dir(lib, library_path) / PARAMETERS)
+    fid = lib.get("fidelity", {}).get(fidelity)
+    if fid is None:
+        raise CaseGenError(f"--fidelity {fidelity!r}: not in the library "
+                           f"(has: {', '.join(lib.get('fidelity', {}))})")
+    p = dict(base)
+    fid = dict(fid)
+    periods = fid.pop("vibrationPeriods", None)
+    if periods is not None and "endTime" in fid:
+        raise CaseGenError(f"fidelity.{fidelity}: give endTime or vibrationPeriods, not both")
+    for source, over in ((f"fidelity.{fidelity}", fid), (f"cases.{name}", lib["cases"][name])):
+        for key, value in over.items():
+            if key not in checks.SPECS:
+                raise CaseGenError(f"{source}.{key} = {value!r}: not a parameter "
+                                   f"of {PARAMETERS}")
+            if key in ("deltaT", "meshMotion"):
+                raise CaseGenError(f"{source}.{key} = {value!r}: set by the generator "
+                                   "(from frequency and amplitude), not by the library")
+            p[key] = value
+    # Values the generator derives (after a type check of what they use)
+    for key in ("frequency", "amplitude"):
+        checks.check_value(key, p[key], checks.SPECS[key])
+    p["deltaT"] = 1.0 / (gen.get("stepsPerPeriod", 10) * p["frequency"])
+    if periods is not None:
+        if isinstance(periods, bool) or not isinstance(periods, (int, float)) or not periods > 0:
+            raise CaseGenError(f"fidelity.{fidelity}.vibrationPeriods = {periods!r}: "
+                               "must be a number > 0")
+        checks.check_value("vibrationStart", p["vibrationStart"], checks.SPECS["vibrationStart"])
+        p["endTime"] = p["vibrationStart"] + periods / p["frequency"]
+    p["meshMotion"] = "dynamicMotionSolverFvMesh" if p["amplitude"] > 0 else "staticFvMesh"
+    sim = gen.get("simulationType", "auto")
+    if "simulationType" not in lib["cases"][name] and "simulationType" not in fid:
+        p["simulationType"] = "laminar"   # for scene to evaluate the rest
+        checks.check(p)
+        p["simulationType"] = scene.simulation_type(p) if sim == "auto" else sim
+    checks.check(p)
+    return p
+
+
+def render(template: Path, p: dict, name: str, fidelity: str, dest: Path) -> None:
+    """Write the case into the empty folder dest."""
+    shutil.copytree(template, dest, dirs_exist_ok=True)
+    par = dest / PARAMETERS
+    base = parse(par)
+    changed = {k: v for k, v in p.items() if base.get(k) != v or type(base.get(k)) is not type(v)}
+    text = edit_text(par.read_text(), changed)
+    text = re.sub(r"^// SI units throughout\..*$",
+                  f"// SI units throughout. Generated by fbald casegen from\n"
+                  f"// templates/library.toml: case {name}, fidelity {fidelity}.",
+                  text, count=1, flags=re.M)
+    par.write_text(text)
+    back = parse(par)
+    for key, value in p.items():
+        if back.get(key) != value and not (isinstance(value, float)
+                                           and abs(back.get(key) - value) <= 1e-9 * abs(value)):
+            raise CaseGenError(f"{name}: {key} reads back as {back.get(key)!r}, not {value!r}")
+    (dest / SCENE).write_text(scene.report(p, f"{name} ({fidelity})") + "\n")
+    write_manifest(dest)
+
+
+def file_hashes(folder: Path) -> dict[str, str]:
+    out = {}
+    for path in sorted(folder.rglob("*")):
+        if path.is_file() and path.name != MANIFEST:
+            out[path.relative_to(folder).as_posix()] = hashlib.sha256(path.read_bytes()).hexdigest()
+    return out
+
+
+def write_manifest(folder: Path) -> None:
+    lines = [f"{h}  {rel}" for rel, h in file_hashes(folder).items()]
+    (folder / MANIFEST).write_text(
+        "# fbald casegen: the files it wrote (sha256); a case that differs\n"
+        "# holds results or edits and is replaced only with --force\n" + "\n".join(lines) + "\n")
+
+
+def changes(folder: Path) -> list[str]:
+    """What in folder differs from its manifest (results, edits); [] if pristine."""
+    manifest = folder / MANIFEST
+    if not manifest.is_file():
+        return ["no manifest (not written by fbald casegen)"]
+    recorded = {}
+    for line in manifest.read_text().splitlines():
+        if line and not line.startswith("#"):
+            digest, rel = line.split("  ", 1)
+            recorded[rel] = digest
+    now = file_hashes(folder)
+    out = [f"edited {rel}" for rel in recorded if rel in now and now[rel] != recorded[rel]]
+    out += [f"removed {rel}" for rel in recorded if rel not in now]
+    out += [f"new {rel}" for rel in now if rel not in recorded]
+    return out
+
+
+def generate(fidelity: str | None = None, only: list[str] | None = None, force: bool = False,
+             library: Path | str = LIBRARY, cases_dir: Path | str = CASES) -> list[Path]:
+    """Write the library's cases; return their folders. All checks come first."""
+    library = Path(library)
+    lib = load_library(library)
+    fidelity = fidelity or lib.get("generator", {}).get("default_fidelity", "quick")
+    names = list(lib["cases"])
+    for n in only or []:
+        if n not in names:
+            raise CaseGenError(f"--only {n!r}: not a case of the library (has: {', '.join(names)})")
+    names = [n for n in names if not only or n in only]
+    template = template_dir(lib, library)
+    cases_dir = Path(cases_dir)
+    plans = []
+    for name in names:
+        try:
+            p = case_parameters(lib, library, name, fidelity)
+        except checks.ParameterError as err:
+            raise CaseGenError(f"case {name}: {err}") from None
+        target = cases_dir / name
+        if target.exists() and not force:
+            diff = changes(target)
+            if diff:
+                more = f" (and {len(diff) - 3} more)" if len(diff) > 3 else ""
+                raise CaseGenError(f"case {name}: {target} holds results or edits "
+                                   f"({'; '.join(diff[:3])}{more}); use --force to replace it")
+        plans.append((name, p, target))
+    cases_dir.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, p, target in plans:
+        tmp = Path(tempfile.mkdtemp(prefix=f".{name}.new-", dir=cases_dir))
+        try:
+            render(template, p, name, fidelity, tmp)
+            os.chmod(tmp, 0o755)
+            if target.exists():
+                old = Path(tempfile.mkdtemp(prefix=f".{name}.old-", dir=cases_dir))
+                os.rmdir(old)
+                target.rename(old)
+                tmp.rename(target)
+                shutil.rmtree(old)
+            else:
+                tmp.rename(target)
+        finally:
+            if tmp.exists():
+                shutil.rmtree(tmp)
+        written.append(target)
+    return written

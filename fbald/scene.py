@@ -1,0 +1,165 @@
+"""The scene of a case: its dimensionless numbers and the modelling choices
+they imply, computed from the case's parameters (system/caseParameters).
+
+Conventions (see shared/reference/physics-notes.md):
+- the gas is nitrogen, an ideal gas with R = 296.8 J/kg/K, gamma = 1.4;
+- the mean free path is the hard-sphere (Chapman-Enskog) one,
+  lambda = mu/p sqrt(pi R T / 2); Kn = lambda/d;
+- the slip (Cunningham) factor is Cc = 1 + Kn (2.514 + 0.8 exp(-0.55/Kn))
+  (Davies' coefficients written with Kn = lambda/d);
+- cohesion is the largest tension of eq 11 as printed, 3 pi gamma R*,
+  R* = R/2 for equal spheres (pairHertzMindlinJKR uses the same);
+- the Rayleigh step is pi R sqrt(rho/G)/(0.1631 nu + 0.8766), and the DEM
+  sub-step is what ultrasonicDPMFoam takes: the fluid step split into
+  ceil(dt/(rayleighFraction t_R)) sub-cycles.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+R_N2 = 296.8
+GAMMA_N2 = 1.4
+G = 9.81
+
+#: Thresholds behind the choices
+RE_LAMINAR = 2000.0      # bed (channel) Reynolds number below which the flow is laminar
+MACH_INCOMPRESSIBLE = 0.3
+SLIP_MATTERS = 0.05      # Cc - 1 above which continuum drag is off by more than 5 %
+MIN_STEPS_PER_PERIOD = 10
+MAX_DEM_RAYLEIGH = 0.3   # the solver's maxDEMRayleighRatio default
+
+
+@dataclass
+class Number:
+    symbol: str
+    value: float
+    meaning: str
+
+
+def numbers(p: dict) -> dict[str, Number]:
+    """The case's dimensionless numbers (and the few dimensional ones they need)."""
+    d, rho_p = p["dParticle"], p["rhoParticle"]
+    mu, T, pg = p["muGas"], p["TGas"], p["pGas"]
+    U, Lx, nx = p["Uinlet"], p["Lx"], p["nx"]
+    f, A, dt = p["frequency"], p["amplitude"], p["deltaT"]
+    E, nu = p["youngsModulus"], p["poissonsRatio"]
+    R = d / 2
+
+    rho_g = pg / (R_N2 * T)
+    nu_g = mu / rho_g
+    m = rho_p * math.pi * d**3 / 6
+    tau_p = rho_p * d**2 / (18 * mu)
+    lam = mu / pg * math.sqrt(math.pi * R_N2 * T / 2)
+    kn = lam / d
+    cc = 1 + kn * (2.514 + 0.8 * math.exp(-0.55 / kn))
+    c = math.sqrt(GAMMA_N2 * R_N2 * T)
+    omega = 2 * math.pi * f
+    u_wall = omega * A
+    delta = math.sqrt(2 * nu_g / omega)
+    dx = Lx / nx
+    cohesion = 3 * math.pi * p["surfaceEnergy"] * (R / 2)
+    weight = m * G
+    Gmod = E / (2 * (1 + nu))
+    t_r = math.pi * R * math.sqrt(rho_p / Gmod) / (0.1631 * nu + 0.8766)
+    n_sub = max(1, math.ceil(dt / (p["rayleighFraction"] * t_r)))
+    v_t = tau_p * G * (1 - rho_g / rho_p)
+
+    out = [
+        Number("Re_p", U * d / nu_g, "particle Reynolds number, U d / nu (Stokes regime below 1)"),
+        Number("Re_bed", U * Lx / nu_g, "bed Reynolds number, U Lx / nu"),
+        Number("St", tau_p * U / d, "Stokes number, tau_p U / d with tau_p = rho_p d^2 / (18 mu)"),
+        Number("St_vib", tau_p * omega, "vibration Stokes number, tau_p omega"),
+        Number("Kn", kn, "Knudsen number, lambda / d, lambda = mu/p sqrt(pi R T / 2)"),
+        Number("Cc", cc, "slip (Cunningham) factor: continuum drag / slip drag"),
+        Number("Bo_c", cohesion / weight, "cohesion / weight, 3 pi gamma R* / (m g)"),
+        Number("Ma_wall", u_wall / c, "wall Mach number, 2 pi f A / c"),
+        Number("delta/dx", delta / dx, "Stokes layer sqrt(2 nu / omega) / first cell width"),
+        Number("N_period", 1 / (f * dt), "fluid steps per vibration period, 1 / (f deltaT)"),
+        Number("dtDEM/t_R", dt / n_sub / t_r, "DEM sub-step / Rayleigh step"),
+        Number("dx/d", dx / d, "cell width / particle diameter"),
+        Number("A/dx", A / dx, "amplitude / wall cell width (the BC refuses > maxCellFraction)"),
+    ]
+    table = {n.symbol: n for n in out}
+    # dimensional companions, for the reasons
+    extra = dict(rho_g=rho_g, nu_g=nu_g, lam=lam, tau_p=tau_p, c=c, u_wall=u_wall,
+                 delta=delta, dx=dx, t_r=t_r, n_sub=n_sub, dt_dem=dt / n_sub,
+                 v_t=v_t, v_t_slip=v_t * cc, cohesion=cohesion, weight=weight,
+                 wavelength=c / f)
+    return table, extra
+
+
+@dataclass
+class Choice:
+    topic: str
+    choice: str
+    reason: str
+
+
+def choices(p: dict) -> list[Choice]:
+    """Modelling choices the numbers imply, each with its reason."""
+    n, x = numbers(p)
+    vib = p["amplitude"] > 0
+    out = []
+    re_bed, re_p = n["Re_bed"].value, n["Re_p"].value
+    if re_bed < RE_LAMINAR:
+        out.append(Choice("turbulence", "laminar",
+                          f"Re_bed = {re_bed:.3g} and Re_p = {re_p:.2g}, far below ~{RE_LAMINAR:g}: "
+                          "no turbulence to model; k-epsilon (simulationType RAS, the paper's "
+                          "choice) stays selectable"))
+    else:
+        out.append(Choice("turbulence", "RAS", f"Re_bed = {re_bed:.3g} above ~{RE_LAMINAR:g}: "
+                          "standard k-epsilon"))
+    ma = n["Ma_wall"].value
+    out.append(Choice("compressibility", "incompressible" if ma < MACH_INCOMPRESSIBLE else "compressible",
+                      f"wall Mach number {ma:.2g} (density changes ~Ma^2 = {ma**2:.1g}); the acoustic "
+                      f"wavelength c/f = {x['wavelength']*1e3:.3g} mm" if vib else
+                      "no wall motion; gas speeds ~ Uinlet, Mach ~ "
+                      f"{p['Uinlet']/x['c']:.1g}"))
+    cc = n["Cc"].value
+    out.append(Choice("drag", "slip correction matters" if cc - 1 > SLIP_MATTERS else "continuum drag",
+                      f"Kn = {n['Kn'].value:.2g}, Cc = {cc:.3g}: continuum drag overestimates the "
+                      f"gas force {cc:.2f} times; terminal velocity {x['v_t']*100:.2g} cm/s "
+                      f"(Stokes), {x['v_t_slip']*100:.2g} cm/s with slip, against "
+                      f"Uinlet {p['Uinlet']*100:.3g} cm/s. The stock Ergun-WenYu drag has no "
+                      "slip correction"))
+    if vib:
+        r = n["delta/dx"].value
+        out.append(Choice("near-wall mesh", "resolved" if r >= 2 else "under-resolved",
+                          f"Stokes layer {x['delta']*1e3:.3g} mm = {r:.2g} first cells: "
+                          + ("resolved" if r >= 2 else
+                             "the oscillating gas layer needs cells graded toward the wall "
+                             "(the gmsh path)")))
+        k = n["N_period"].value
+        out.append(Choice("fluid step", "ok" if k >= MIN_STEPS_PER_PERIOD else "too coarse",
+                          f"{k:.3g} steps per period (at least {MIN_STEPS_PER_PERIOD})"))
+    q = n["dtDEM/t_R"].value
+    out.append(Choice("DEM step", "ok" if q <= MAX_DEM_RAYLEIGH else "too coarse",
+                      f"sub-step {x['dt_dem']:.3g} s = {q:.2g} Rayleigh steps ({x['t_r']:.3g} s), "
+                      f"{x['n_sub']} sub-cycles per fluid step; limit {MAX_DEM_RAYLEIGH}"))
+    dxd = n["dx/d"].value
+    out.append(Choice("CFD-DEM averaging", "ok" if dxd >= 3 else "cells too small",
+                      f"cells {dxd:.3g} particle diameters wide (unresolved CFD-DEM needs >~ 3)"))
+    bo = n["Bo_c"].value
+    out.append(Choice("cohesion", "cohesive (Geldart C-like)" if bo > 1 else "free-flowing",
+                      f"largest JKR tension 3 pi gamma R* = {x['cohesion']:.3g} N = {bo:.3g} weights "
+                      f"(the paper's 1.5 pi gamma R* convention gives {bo/2:.3g})"))
+    return out
+
+
+def simulation_type(p: dict) -> str:
+    """The gas model the numbers pick: 'laminar' or 'RAS'."""
+    return next(c.choice for c in choices(p) if c.topic == "turbulence")
+
+
+def report(p: dict, name: str = "") -> str:
+    """The scene as text: the numbers, then the choices."""
+    n, _ = numbers(p)
+    lines = [f"Scene of {name}" if name else "Scene", ""]
+    lines.append(f"{'number':<11} {'value':>10}  meaning")
+    for num in n.values():
+        lines.append(f"{num.symbol:<11} {num.value:>10.3g}  {num.meaning}")
+    lines += ["", f"{'topic':<18} {'choice':<26} reason"]
+    for c in choices(p):
+        lines.append(f"{c.topic:<18} {c.choice:<26} {c.reason}")
+    return "\n".join(lines)

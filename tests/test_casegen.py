@@ -1,0 +1,123 @@
+"""fbald casegen: the committed cases/ is what the library generates, byte
+for byte; values follow the library's rules; no clobbering; atomic writes."""
+import shutil
+import subprocess
+
+import pytest
+
+from fbald import casegen
+from fbald.casegen import CaseGenError, generate
+from fbald.foam import ROOT
+from fbald.parameters import read_parameters
+
+NAMES = ["base", "f10kHz_A20um", "f20kHz_A20um", "f40kHz_A20um", "f20kHz_A10um", "f20kHz_A30um"]
+
+
+def committed_files(name):
+    out = subprocess.run(["git", "ls-files", f"cases/{name}"], cwd=ROOT, capture_output=True,
+                         text=True, check=True).stdout.split()
+    return sorted(out)
+
+
+def test_committed_cases_are_regenerated_byte_for_byte(tmp_path):
+    generate(cases_dir=tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(NAMES)
+    for name in NAMES:
+        files = committed_files(name)
+        assert files, f"cases/{name} is not committed"
+        fresh = sorted(f"cases/{name}/{p.relative_to(tmp_path / name).as_posix()}"
+                       for p in (tmp_path / name).rglob("*") if p.is_file())
+        assert fresh == files
+        for rel in files:
+            got = (tmp_path / rel.split("/", 1)[1]).read_bytes()
+            assert got == (ROOT / rel).read_bytes(), rel
+        # the scripts stay executable
+        assert (tmp_path / name / "Allrun").stat().st_mode & 0o111
+
+
+@pytest.mark.parametrize("fidelity", ["smoke", "quick", "paper"])
+def test_rules(tmp_path, fidelity):
+    generate(fidelity, cases_dir=tmp_path)
+    lib = casegen.load_library()
+    start = {"smoke": 1e-4, "quick": 1e-3, "paper": 0.5}[fidelity]
+    for name in NAMES:
+        p = read_parameters(tmp_path / name)
+        f = {"base": 20e3}.get(name) or float(name[1:3]) * 1e3
+        a = 0 if name == "base" else float(name.split("_A")[1][:2]) * 1e-6
+        assert p["frequency"] == pytest.approx(f)
+        assert p["amplitude"] == pytest.approx(a)
+        assert p["deltaT"] == pytest.approx(1 / (10 * f), rel=1e-9)      # 10 steps per period
+        assert p["meshMotion"] == ("staticFvMesh" if a == 0 else "dynamicMotionSolverFvMesh")
+        assert p["simulationType"] == "laminar"
+        assert p["vibrationStart"] == pytest.approx(start)
+        periods = lib["fidelity"][fidelity].get("vibrationPeriods")
+        end = 0.7 if periods is None else start + periods / f
+        assert p["endTime"] == pytest.approx(end, rel=1e-9)
+    if fidelity == "paper":
+        p = read_parameters(tmp_path / "f20kHz_A20um")
+        assert (p["nParticles"], p["deltaT"]) == (43000, pytest.approx(5e-6))
+
+
+def test_comments_kept(tmp_path):
+    """Only value lines change; the template's comments survive intact."""
+    generate(only=["f40kHz_A20um"], cases_dir=tmp_path)
+    new = (tmp_path / "f40kHz_A20um/system/caseParameters").read_text().splitlines()
+    old = (ROOT / "templates/fluidizedBed/system/caseParameters").read_text().splitlines()
+    comments = [l for l in old if l.startswith("//") and "SI units" not in l]
+    assert comments and all(c in new for c in comments)
+    assert len(new) == len(old) + 1
+
+
+def test_k_epsilon_selectable(tmp_path):
+    lib = (ROOT / "templates/library.toml").read_text().replace(
+        'simulationType = "auto"', 'simulationType = "RAS"')
+    (tmp_path / "templates").mkdir()
+    shutil.copytree(ROOT / "templates/fluidizedBed", tmp_path / "templates/fluidizedBed")
+    (tmp_path / "templates/library.toml").write_text(lib)
+    generate("smoke", only=["base"], library=tmp_path / "templates/library.toml",
+             cases_dir=tmp_path / "cases")
+    assert read_parameters(tmp_path / "cases/base")["simulationType"] == "RAS"
+
+
+def snapshot(folder):
+    return {p.relative_to(folder).as_posix(): p.read_bytes()
+            for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_no_clobbering_without_force(tmp_path):
+    generate("smoke", only=["base"], cases_dir=tmp_path)
+    case = tmp_path / "base"
+    generate("smoke", only=["base"], cases_dir=tmp_path)       # pristine: regenerated
+    (case / "log.ultrasonicDPMFoam").write_text("results\n")
+    before = snapshot(case)
+    with pytest.raises(CaseGenError, match="holds results or edits.*new log.ultrasonicDPMFoam"):
+        generate("quick", only=["base"], cases_dir=tmp_path)
+    assert snapshot(case) == before
+    (case / "log.ultrasonicDPMFoam").unlink()
+    par = case / "system/caseParameters"
+    par.write_text(par.read_text().replace("packingSeed     1;", "packingSeed     2;"))
+    with pytest.raises(CaseGenError, match="edited system/caseParameters"):
+        generate("quick", only=["base"], cases_dir=tmp_path)
+    assert read_parameters(case)["packingSeed"] == 2
+    generate("quick", only=["base"], force=True, cases_dir=tmp_path)
+    assert read_parameters(case)["packingSeed"] == 1
+    assert read_parameters(case)["nParticles"] == 2000
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["base"]   # no temporary folders
+
+
+def test_atomic_write(tmp_path, monkeypatch):
+    """A failure while writing leaves the old folder as it was, and no debris."""
+    generate("smoke", only=["base"], cases_dir=tmp_path)
+    before = snapshot(tmp_path / "base")
+    real = casegen.render
+
+    def broken(template, p, name, fidelity, dest):
+        real(template, p, name, fidelity, dest)
+        (dest / "system/controlDict").write_text("half written")
+        raise OSError("disk full")
+
+    monkeypatch.setattr(casegen, "render", broken)
+    with pytest.raises(OSError, match="disk full"):
+        generate("quick", only=["base"], force=True, cases_dir=tmp_path)
+    assert snapshot(tmp_path / "base") == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["base"]

@@ -1,0 +1,90 @@
+"""fbald scene against values worked out by hand for the paper's parameters.
+
+Each expected value is computed here from its own formula (or taken from
+shared/reference/physics-notes.md, with the tolerance its rounding allows),
+not from fbald.scene.
+"""
+import math
+
+import pytest
+
+from fbald import scene
+from fbald.casegen import LIBRARY, case_parameters, load_library
+from fbald.cli import main
+
+
+@pytest.fixture(scope="module")
+def paper():
+    lib = load_library(LIBRARY)
+    return case_parameters(lib, LIBRARY, "f20kHz_A20um", "paper")
+
+
+def test_paper_parameters(paper):
+    assert paper["nParticles"] == 43000
+    assert paper["vibrationStart"] == 0.5 and paper["endTime"] == 0.7
+    assert paper["deltaT"] == pytest.approx(5e-6, rel=1e-12)
+    assert paper["amplitude"] == 20e-6 and paper["frequency"] == 20e3
+
+
+def test_numbers_by_hand(paper):
+    n, x = scene.numbers(paper)
+    rho_g = 1000 / (296.8 * 423)                       # 7.97e-3 kg/m3
+    nu_g = 2.3e-5 / rho_g                              # 2.89e-3 m2/s
+    assert x["rho_g"] == pytest.approx(7.97e-3, rel=2e-3)
+    # Rayleigh step: pi R sqrt(rho/G)/(0.1631 nu + 0.8766), G = E/(2(1+nu))
+    G = 1e5 / 2.6
+    t_r = math.pi * 20e-6 * math.sqrt(276 / G) / (0.1631 * 0.3 + 0.8766)
+    assert x["t_r"] == pytest.approx(t_r, rel=1e-12)
+    assert x["t_r"] == pytest.approx(5.75e-6, rel=2e-3)
+    # DEM sub-step: 5e-6 s split into ceil(5e-6/(0.2 t_r)) = 5 sub-cycles
+    assert x["n_sub"] == 5
+    assert n["dtDEM/t_R"].value == pytest.approx(1e-6 / t_r, rel=1e-12)
+    # Knudsen: lambda = mu/p sqrt(pi R T/2) ~ 10 um; notes: Kn ~ 0.25
+    lam = 2.3e-5 / 1000 * math.sqrt(math.pi * 296.8 * 423 / 2)
+    assert n["Kn"].value == pytest.approx(lam / 40e-6, rel=1e-12)
+    assert n["Kn"].value == pytest.approx(0.25, rel=0.05)
+    kn = lam / 40e-6
+    assert n["Cc"].value == pytest.approx(1 + kn * (2.514 + 0.8 * math.exp(-0.55 / kn)), rel=1e-12)
+    assert n["Cc"].value == pytest.approx(1.65, rel=0.03)
+    # Reynolds numbers (notes: ~5.5e-4 and ~0.04)
+    assert n["Re_p"].value == pytest.approx(0.04 * 40e-6 / nu_g, rel=1e-12)
+    assert n["Re_p"].value == pytest.approx(5.5e-4, rel=0.02)
+    assert n["Re_bed"].value == pytest.approx(0.04, rel=0.05)
+    # Stokes number tau_p U / d, tau_p = 276 (40e-6)^2/(18 * 2.3e-5) = 1.067e-3 s
+    assert n["St"].value == pytest.approx(1.0667e-3 * 0.04 / 40e-6, rel=1e-3)
+    # Cohesion: 3 pi gamma R* over the weight, ~41.6 (notes)
+    m = 276 * math.pi / 6 * (40e-6) ** 3
+    assert n["Bo_c"].value == pytest.approx(3 * math.pi * 4e-5 * 10e-6 / (m * 9.81), rel=1e-12)
+    assert n["Bo_c"].value == pytest.approx(41.6, rel=0.005)
+    # Wall Mach: 2 pi f A / sqrt(1.4 R T) ~ 2.51/419 ~ 0.006
+    assert n["Ma_wall"].value == pytest.approx(2 * math.pi * 20e3 * 20e-6 / 419.2, rel=1e-3)
+    assert n["Ma_wall"].value == pytest.approx(0.006, rel=0.01)
+    # Stokes layer 0.21 mm against the 0.2 mm wall cell
+    delta = math.sqrt(2 * nu_g / (2 * math.pi * 20e3))
+    assert delta == pytest.approx(0.21e-3, rel=0.03)
+    assert n["delta/dx"].value == pytest.approx(delta / 0.2e-3, rel=1e-12)
+    assert n["N_period"].value == pytest.approx(10, rel=1e-12)
+    assert n["dx/d"].value == pytest.approx(5, rel=1e-12)
+    assert n["A/dx"].value == pytest.approx(0.1, rel=1e-12)
+
+
+def test_choices(paper):
+    c = {ch.topic: ch for ch in scene.choices(paper)}
+    assert c["turbulence"].choice == "laminar"
+    assert c["compressibility"].choice == "incompressible"
+    assert c["drag"].choice == "slip correction matters"
+    assert c["near-wall mesh"].choice == "under-resolved"   # 0.21 mm layer, 0.2 mm cells
+    assert c["DEM step"].choice == "ok"
+    assert scene.simulation_type(paper) == "laminar"
+    fast = dict(paper, pGas=1e6, Uinlet=4.0)                # Re_bed = 4e3
+    assert scene.simulation_type(fast) == "RAS"
+
+
+def test_cli_prints_every_case(capsys):
+    from fbald.foam import ROOT
+    for case in sorted((ROOT / "cases").glob("*/system/caseParameters")):
+        assert main(["scene", str(case.parent.parent)]) == 0
+        out = capsys.readouterr().out
+        for symbol in ("Re_p", "Kn", "Cc", "Bo_c", "Ma_wall", "delta/dx", "N_period",
+                       "dtDEM/t_R", "dx/d", "turbulence", "compressibility", "drag"):
+            assert symbol in out
