@@ -81,3 +81,40 @@ def check_mesh(case: Path, time: str) -> dict:
         "max_nonortho": float(nonorth.group(1)) if nonorth else float("nan"),
         "ok": "Mesh OK." in text,
     }
+
+
+TEMPLATE = ROOT / "templates" / "fluidizedBed"
+
+# The base bed cut down for tests: a 2 mm column, the lower 1 mm of the
+# left wall vibrating, 0.2 mm cells
+SMALL_BED = dict(Lz=2e-3, vibratingHeight=1e-3, nzVibrating=5, nzAbove=5)
+
+
+def bed_case(dest: Path, **params) -> Path:
+    """Copy the base template to dest, set parameters, mesh and pack it."""
+    from fbald.parameters import set_parameters
+    shutil.copytree(TEMPLATE, dest)
+    set_parameters(dest, **params)
+    run_app("blockMesh", dest)
+    run_app("fbald", dest, "packing", ".")
+    return dest
+
+
+def pressure_drop(case: Path) -> np.ndarray:
+    """(time, inlet - outlet pressure [Pa]) of the template's pressureDrop monitor."""
+    return read_dat(case / "postProcessing" / "pressureDrop" / "0" / "fieldValueDelta.dat")
+
+
+def cloud_field(case: Path, time: str, field: str) -> np.ndarray:
+    """A lagrangian vector field of kinematicCloud at one written time, (n, 3)."""
+    return read_points(case / time / "lagrangian" / "kinematicCloud" / field)
+
+
+def dominant_frequency(t: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """Frequency of the largest FFT peak of y(t) (uniform steps, trend
+    removed, zero frequency excluded) and the width of one bin."""
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    y = y - np.polyval(np.polyfit(t, y, 1), t)
+    spec = np.abs(np.fft.rfft(y))
+    freq = np.fft.rfftfreq(y.size, dt)
+    return freq[1 + np.argmax(spec[1:])], freq[1] - freq[0]
