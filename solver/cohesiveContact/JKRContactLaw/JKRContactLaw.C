@@ -60,9 +60,11 @@ Foam::scalar Foam::JKRContactLaw::contactRadius
 
     const scalar c = 2.0*sqrt(pi*gamma/Estar);
 
-    // Start above the largest root of the convex g(x) = x^4/R* - c x - delta
-    scalar x =
-        sqrt(sqrt(Rstar*max(delta, scalar(0)))) + cbrt(c*Rstar);
+    // Start right of the minimum of the convex g(x) = x^4/R* - c x - delta,
+    // at x0 = ((c R*)^(4/3) + R* max(delta, 0))^(1/4) >= (c R*)^(1/3)
+    const scalar u = cbrt(c*Rstar);
+    const scalar u2 = u*u;
+    scalar x = sqrt(sqrt(u2*u2 + Rstar*max(delta, scalar(0))));
 
     for (int iter = 0; iter < 100; ++iter)
     {
