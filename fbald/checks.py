@@ -138,6 +138,11 @@ def check(p: dict) -> None:
         fail("writeInterval", p["writeInterval"], f"at most endTime = {p['endTime']:g} s")
     if p["deltaT"] > p["writeInterval"]:
         fail("deltaT", p["deltaT"], f"at most writeInterval = {p['writeInterval']:g} s")
+    for name, span, unit in (("writeInterval", p["writeInterval"], "deltaT"),
+                             ("endTime", p["endTime"], "writeInterval")):
+        ratio = span / p[unit]
+        if abs(ratio - round(ratio)) > 1e-6 * ratio:
+            fail(name, p[name], f"a whole number of {unit} = {p[unit]:g} s (now {ratio:.6g})")
     n, _ = scene.numbers(p)
     if n["dtDEM/t_R"].value > scene.MAX_DEM_RAYLEIGH:
         fail("rayleighFraction", p["rayleighFraction"],

@@ -1,0 +1,124 @@
+"""fbald run: progress, one log per application, SIGINT -> the case writes its
+current time and exits cleanly, and the resumed run reproduces an
+uninterrupted one (particles and contact records)."""
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
+
+from fbald.casegen import generate
+from fbald.foam import ROOT
+from fbald.logs import fatal_errors
+from fbald.parameters import set_parameters
+from fbald.run import latest_time, time_dirs
+
+END = 3e-3
+CUT = 2.3e-3   # after the bottom layer has landed: contacts in progress
+
+
+def fbald(*args):
+    return [sys.executable, "-m", "fbald.cli", *args]
+
+
+@pytest.fixture(scope="module")
+def pair(tmp_path_factory):
+    root = tmp_path_factory.mktemp("run")
+    generate("smoke", only=["base"], cases_dir=root)
+    # a small cohesive bed that the gas presses onto the bottom (a downward
+    # inlet velocity, set past the generator's checks): contacts form
+    set_parameters(root / "base", Lx=1e-3, nx=5, Ly=2e-4, ny=1, nParticles=300, packingGap=0.05,
+                   Uinlet=-0.05, endTime=END,
+                   writeInterval=1.5e-3)
+    shutil.copytree(root / "base", root / "whole", symlinks=True)
+    shutil.move(root / "base", root / "cut")
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    done = subprocess.run(fbald("run", str(root / "whole")), env=env, capture_output=True,
+                          text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    return root, env, done
+
+
+def test_logs_and_progress(pair):
+    root, _, done = pair
+    for app in ("blockMesh", "packing", "ultrasonicDPMFoam"):
+        assert (root / "whole" / f"log.{app}").is_file()
+    assert "100.0 %" in done.stderr and "t = 0.003 / 0.003 s" in done.stderr
+    assert latest_time(root / "whole") == pytest.approx(END)
+
+
+def read_cloud(case, t):
+    """Per-particle U, angular momentum, ids, and the contact records (PyFoam)."""
+    folder = case / f"{t:g}" / "lagrangian" / "kinematicCloud"
+
+    def field(name):
+        return ParsedParameterFile(str(folder / name), listDictWithHeader=True).content
+
+    def vectors(items):
+        return np.array([[float(v) for v in str(item).strip("()").split()] for item in items])
+
+    out = {"U": vectors(field("U")), "omega": vectors(field("angularMomentum")),
+           "origId": np.array(field("origId"))}
+    # contact state: per particle, the partners' ids and the records' data
+    out["partners"] = [list(r) for r in field("collisionRecordsPairOrigIdOfOther")]
+    out["pairData"] = [vectors(r) if len(r) else np.zeros((0, 3))
+                       for r in field("collisionRecordsPairData")]
+    out["wallData"] = [vectors(r) if len(r) else np.zeros((0, 3))
+                       for r in field("collisionRecordsWallData")]
+    return out
+
+
+def test_interrupt_and_resume(pair):
+    root, env, _ = pair
+    cut = root / "cut"
+    proc = subprocess.Popen(fbald("run", "--quiet", str(cut)), env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    log = cut / "log.ultrasonicDPMFoam"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        text = log.read_text() if log.exists() else ""
+        times = re.findall(r"^Time = (\S+)$", text, re.M)
+        if times and float(times[-1]) >= CUT:
+            break
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "resume" in err
+    t_cut = latest_time(cut)
+    assert CUT <= t_cut < END             # it wrote the time it had reached
+    assert any(read_cloud(cut, t_cut)["partners"]), "the test needs contacts at the cut"
+    text = log.read_text()
+    assert fatal_errors(log) == []
+    assert text.rstrip().endswith("End")  # a clean exit, not a kill
+    assert f"Time = {t_cut:g}" in text
+
+    again = subprocess.run(fbald("run", "--quiet", str(cut)), env=env, capture_output=True,
+                           text=True, timeout=300)
+    assert again.returncode == 0, again.stderr
+    assert latest_time(cut) == pytest.approx(END)
+    assert f"start from {t_cut:g} s" in log.read_text()
+
+    a, b = read_cloud(root / "whole", END), read_cloud(cut, END)
+    assert len(a["origId"]) == 300 and np.array_equal(a["origId"], b["origId"])
+    assert a["partners"] == b["partners"] and any(a["partners"])
+    # The cloud writes 6 significant digits in ASCII, so the resumed run
+    # starts from a state rounded at ~1e-6, which the contacts amplify
+    # (chaotically, in a few particles). Same particles, same contacts; the
+    # velocities agree to 1e-4 of the largest for most particles and on average.
+    scale = np.abs(a["U"]).max()
+    per = np.abs(a["U"] - b["U"]).max(axis=1) / scale
+    assert np.median(per) < 1e-5
+    assert (per < 1e-4).mean() > 0.75
+    assert np.abs(a["U"].mean(axis=0) - b["U"].mean(axis=0)).max() < 1e-3 * scale
+    shuffled = np.roll(a["U"], 1, axis=0)                  # the checks can fail
+    assert (np.abs(a["U"] - shuffled).max(axis=1) / scale < 1e-4).mean() < 0.75
+    for key in ("pairData", "wallData"):
+        assert [x.shape for x in a[key]] == [y.shape for y in b[key]]
