@@ -122,3 +122,19 @@ def test_interrupt_and_resume(pair):
     assert (np.abs(a["U"] - shuffled).max(axis=1) / scale < 1e-4).mean() < 0.75
     for key in ("pairData", "wallData"):
         assert [x.shape for x in a[key]] == [y.shape for y in b[key]]
+
+
+def test_monitor_shows_the_latest_values(pair, capsys):
+    from fbald.cli import main
+    root, _, _ = pair
+    case = root / "whole"
+    assert main(["monitor", "--once", str(case)]) == 0
+    out = capsys.readouterr().out
+    dp = np.loadtxt(case / "postProcessing/pressureDrop/0/fieldValueDelta.dat")[-1, 1]
+    info = np.loadtxt(case / "postProcessing/cloudStatistics/0/kinematicCloud.dat")[-1]
+    assert f"pressure drop        {dp:.4g} Pa" in out
+    assert f"particles            {int(info[1])}   mass {info[2]:.4g} kg" in out
+    assert int(info[1]) == 300
+    assert "left via the outlet  0" in out
+    assert "t = 0.003 / 0.003 s" in out and "100.0 %" in out
+    assert out.count("probe ") == 4
