@@ -5,6 +5,7 @@
 #include "BinnedCollision.H"
 #include "PairModel.H"
 #include "WallModel.H"
+#include "PairHertzMindlinJKR.H"
 #include "wallPolyPatch.H"
 #include "volFields.H"
 #include "contactCoeffs.H"
@@ -414,6 +415,11 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
     const scalar rangeSqr = sqr(maxInteractionDistance_);
     const PairModel<CloudType>& pairModel = pairModel_();
 
+    // The project's JKR model takes the positions computed here; any other
+    // model recomputes them from the barycentric coordinates
+    const PairHertzMindlinJKR<CloudType>* jkrPtr =
+        dynamic_cast<const PairHertzMindlinJKR<CloudType>*>(&pairModel);
+
     const label nParcels = parcels_.size();
     for (label i = 0; i < nParcels; ++i)
     {
@@ -425,7 +431,14 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
             const label j = pairNeighbours_[s];
             if (magSqr(positions_[j] - x) <= rangeSqr)
             {
-                pairModel.evaluatePair(pA, *parcels_[j]);
+                if (jkrPtr)
+                {
+                    jkrPtr->evaluatePair(pA, *parcels_[j], x, positions_[j]);
+                }
+                else
+                {
+                    pairModel.evaluatePair(pA, *parcels_[j]);
+                }
             }
         }
     }

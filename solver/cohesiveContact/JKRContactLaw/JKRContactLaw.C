@@ -66,11 +66,14 @@ Foam::scalar Foam::JKRContactLaw::contactRadius
     const scalar u2 = u*u;
     scalar x = sqrt(sqrt(u2*u2 + Rstar*max(delta, scalar(0))));
 
+    const scalar invR = 1.0/Rstar;
+
     for (int iter = 0; iter < 100; ++iter)
     {
-        const scalar x3 = x*x*x;
-        const scalar g = x3*x/Rstar - c*x - delta;
-        const scalar dg = 4.0*x3/Rstar - c;
+        const scalar x2 = x*x;
+        const scalar x3 = x2*x;
+        const scalar g = x3*x*invR - c*x - delta;
+        const scalar dg = 4.0*x3*invR - c;
 
         if (dg <= 0)
         {
@@ -78,7 +81,11 @@ Foam::scalar Foam::JKRContactLaw::contactRadius
             break;
         }
 
-        const scalar dx = g/dg;
+        // Halley's step (Newton's with the curvature g'' = 12 x^2/R*); its
+        // denominator stays positive from this start on the JKR branch
+        // (g g''/(2 g'^2) <= 0.31 there), else Newton's step
+        const scalar den = 2.0*dg*dg - 12.0*g*x2*invR;
+        const scalar dx = (den > 0) ? 2.0*g*dg/den : g/dg;
         x -= dx;
 
         if (mag(dx) <= 1e-15*x)

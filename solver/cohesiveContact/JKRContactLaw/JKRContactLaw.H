@@ -33,13 +33,15 @@ Description
     Contact radius from the overlap (the method): with x = sqrt(a), eq 17 is
     g(x) = x^4/R* - c x - delta = 0, c = 2 sqrt(pi gamma/E*). g is convex
     for x > 0 with its minimum at x_m = (c R* / 4)^(1/3) (the separation
-    radius is x_m^2), so Newton's method started anywhere right of x_m
-    lands on or above the largest root after its first step (convexity)
-    and then converges monotonically onto it (the stable JKR branch,
-    a >= a_sep). The start x0 = ((c R*)^(4/3) + R* max(delta, 0))^(1/4)
+    radius is x_m^2); its largest root is the stable JKR branch
+    (a >= a_sep). The start x0 = ((c R*)^(4/3) + R* max(delta, 0))^(1/4)
     is right of x_m (x0 >= (c R*)^(1/3), the root at delta = 0, where the
-    slope is 3c > 0) and within a few per cent of the root, so a few steps
-    suffice. The iteration stops when the step is below 1e-15 x; when
+    slope is 3c > 0) and within a few per cent of the root. The iteration
+    is Halley's (Newton's with the curvature g'' = 12 x^2/R*: cubic
+    convergence, 3 to 5 steps); the equation is self-similar, so its
+    denominator 2 g'^2 - g g'' stays positive from this start down to
+    the separation overlap for any E*, R*, gamma (Newton's step is the
+    fallback). The iteration stops when the step is below 1e-15 x; when
     delta is below the separation overlap there is no root, and the caller
     must not ask (isInContact says so). With gamma = 0, a = sqrt(R* delta).
 

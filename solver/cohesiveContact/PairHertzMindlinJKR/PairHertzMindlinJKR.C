@@ -168,7 +168,20 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
     typename CloudType::parcelType& pB
 ) const
 {
-    const vector r_AB = pA.position() - pB.position();
+    evaluatePair(pA, pB, pA.position(), pB.position());
+}
+
+
+template<class CloudType>
+void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
+(
+    typename CloudType::parcelType& pA,
+    typename CloudType::parcelType& pB,
+    const point& xA,
+    const point& xB
+) const
+{
+    const vector r_AB = xA - xB;
     const scalar rA = 0.5*pA.d();
     const scalar rB = 0.5*pB.d();
     const scalar rSum = rA + rB;

@@ -186,6 +186,17 @@ public:
             typename CloudType::parcelType& pA,
             typename CloudType::parcelType& pB
         ) const;
+
+        //- Evaluate the contact of a pair of parcels whose Cartesian
+        //  positions xA, xB the caller has computed (binnedCollision does
+        //  so once a sub-step); the same arithmetic as evaluatePair(pA, pB)
+        void evaluatePair
+        (
+            typename CloudType::parcelType& pA,
+            typename CloudType::parcelType& pB,
+            const point& xA,
+            const point& xB
+        ) const;
 };
 
 
