@@ -76,7 +76,15 @@ def test_k_epsilon_selectable(tmp_path):
     (tmp_path / "templates/library.toml").write_text(lib)
     generate("smoke", only=["base"], library=tmp_path / "templates/library.toml",
              cases_dir=tmp_path / "cases")
-    assert read_parameters(tmp_path / "cases/base")["simulationType"] == "RAS"
+    case = tmp_path / "cases/base"
+    assert read_parameters(case)["simulationType"] == "RAS"
+    # and it runs: two steps of k-epsilon on a small bed
+    from fbald.parameters import set_parameters
+    from fbald.run import run_case
+    set_parameters(case, nParticles=100, endTime=2e-5, writeInterval=1e-5)
+    log = run_case(case, progress=False).read_text()
+    assert "Selecting RAS turbulence model kEpsilon" in log
+    assert "Solving for epsilon.gas" in log and log.rstrip().endswith("End")
 
 
 def snapshot(folder):
