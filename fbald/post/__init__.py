@@ -1,0 +1,10 @@
+"""Post-processing of fbald cases: readers at the edges, analysis on arrays.
+
+- ``readers``: what the solver and its function objects wrote (lagrangian
+  data of a written time, cell fields and centres, the monitors' .dat files);
+- ``contacts``: contact pairs (the collision records, or the JKR separation
+  distance), coordination numbers, agglomerates;
+- ``signals``: spectra and the phase-resolved energy of a fluctuation;
+- ``profiles``: binned profiles along an axis;
+- ``figures``: matplotlib figures from the tables.
+"""

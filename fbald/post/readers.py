@@ -1,0 +1,273 @@
+"""Reading what a case wrote: lagrangian data, cell fields, monitor files.
+
+Everything here reads files and returns numpy arrays or pandas tables; the
+analysis modules never touch a file. Only ASCII, uncompressed output is read
+(the template writes ``writeFormat ascii; writeCompression off``).
+
+Particle positions: v1912 writes both ``coordinates`` (barycentric, mesh
+dependent) and ``positions`` in the pre-v1706 Cartesian form
+``(x y z) celli`` while the InfoSwitch ``writeLagrangianPositions`` is 1,
+its default in ``$WM_PROJECT_DIR/etc/controlDict``; the reader takes the
+Cartesian ``positions`` file.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+CLOUD = "kinematicCloud"
+_HEADER_END = re.compile(r"FoamFile\s*\{.*?\}", re.S)
+_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+_UNIFORM_LIST = re.compile(rf"^\s*(\d+)\s*\{{\s*(\(?[^}}]*\)?)\s*\}}", re.S)
+_COUNTED_LIST = re.compile(r"^\s*(\d+)\s*\(", re.S)
+_INNER = re.compile(r"(\d+)\s*(?:\(([^()]*)\)|\{([^{}]*)\})")
+
+
+class ReadError(RuntimeError):
+    """A file is missing or not in the form this reader knows."""
+
+
+def _body(path: Path) -> str:
+    try:
+        text = Path(path).read_text()
+    except OSError as err:
+        raise ReadError(f"{path}: {err.strerror}") from None
+    text = _COMMENT.sub(" ", text)
+    m = _HEADER_END.search(text)
+    return text[m.end():] if m else text
+
+
+def _numbers(text: str) -> np.ndarray:
+    flat = text.replace("(", " ").replace(")", " ").split()
+    return np.array(flat, dtype=float) if flat else np.zeros(0)
+
+
+def parse_list(text: str, width: int) -> np.ndarray:
+    """A counted OpenFOAM list ``N ( ... )`` or ``N{v}`` as an (N, width) array.
+
+    Each item holds ``width`` numbers (1 for a scalar or label, 3 for a
+    vector, 4 for a v1912 ``positions`` line ``(x y z) celli``).
+    """
+    m = _UNIFORM_LIST.match(text)
+    if m:
+        n = int(m.group(1))
+        item = _numbers(m.group(2))
+        return np.tile(item.reshape(1, -1), (n, 1)).reshape(n, -1)
+    m = _COUNTED_LIST.match(text)
+    if not m:
+        raise ReadError(f"not a counted list: {text[:40]!r}")
+    n = int(m.group(1))
+    close = text.rfind(")")
+    values = _numbers(text[m.end():close])
+    if values.size != n * width:
+        raise ReadError(f"list of {n} items of {width} numbers holds {values.size} numbers")
+    return values.reshape(n, width)
+
+
+def read_list(path: Path | str, width: int = 1) -> np.ndarray:
+    """A lagrangian field file (or any file that is one counted list)."""
+    out = parse_list(_body(Path(path)), width)
+    return out[:, 0] if width == 1 else out
+
+
+def read_list_of_lists(path: Path | str) -> list[np.ndarray]:
+    """A ``labelFieldField`` (per particle, a list of labels) as integer arrays."""
+    body = _body(Path(path)).strip()
+    m = _COUNTED_LIST.match(body)
+    if not m:
+        m = _UNIFORM_LIST.match(body)
+        if m:
+            item = _INNER.match(m.group(2).strip())
+            inner = _inner_values(item) if item else np.zeros(0, dtype=np.int64)
+            return [inner] * int(m.group(1))
+        raise ReadError(f"{path}: not a list of lists")
+    n = int(m.group(1))
+    close = body.rfind(")")
+    out = [_inner_values(i) for i in _INNER.finditer(body, m.end(), close)]
+    if len(out) != n:
+        raise ReadError(f"{path}: {n} lists announced, {len(out)} read")
+    return out
+
+
+def _inner_values(m: re.Match) -> np.ndarray:
+    k = int(m.group(1))
+    if m.group(2) is not None:
+        vals = np.array(m.group(2).split(), dtype=np.int64)
+    else:
+        vals = np.full(k, int(m.group(3)), dtype=np.int64)
+    if vals.size != k:
+        raise ReadError(f"inner list of {k} holds {vals.size}")
+    return vals
+
+
+# --------------------------------------------------------------- times
+
+def times(case: Path | str) -> list[str]:
+    """The case's written time folders (names as written), in order; 0 excluded."""
+    out = []
+    for p in Path(case).iterdir():
+        try:
+            t = float(p.name)
+        except ValueError:
+            continue
+        if p.is_dir() and t > 0:
+            out.append(p.name)
+    return sorted(out, key=float)
+
+
+def cloud_times(case: Path | str, cloud: str = CLOUD) -> list[str]:
+    """Written times that hold the cloud's particle data."""
+    return [t for t in times(case) if (Path(case) / t / "lagrangian" / cloud / "positions").is_file()]
+
+
+# --------------------------------------------------------------- lagrangian
+
+@dataclass
+class Cloud:
+    """One written time of a cloud: a table of particles and their records.
+
+    ``particles`` columns: x y z (m), d (m), Ux Uy Uz (m/s), origProcId,
+    origId. ``records[i]``: (origProcId, origId) of the particles whose pair
+    collision record particle i holds, an (k, 2) integer array.
+    """
+    time: float
+    particles: pd.DataFrame
+    records: list[np.ndarray] | None
+
+
+def read_cloud(case: Path | str, time: str, cloud: str = CLOUD) -> Cloud:
+    folder = Path(case) / str(time) / "lagrangian" / cloud
+    pos = read_list(folder / "positions", 4)
+    n = len(pos)
+    d = read_list(folder / "d")
+    U = read_list(folder / "U", 3)
+    origId = read_list(folder / "origId").astype(np.int64)
+    origProc = read_list(folder / "origProcId").astype(np.int64)
+    for name, arr in (("d", d), ("U", U), ("origId", origId), ("origProcId", origProc)):
+        if len(arr) != n:
+            raise ReadError(f"{folder}/{name}: {len(arr)} values for {n} particles")
+    particles = pd.DataFrame({"x": pos[:, 0], "y": pos[:, 1], "z": pos[:, 2], "d": d,
+                              "Ux": U[:, 0], "Uy": U[:, 1], "Uz": U[:, 2],
+                              "origProcId": origProc, "origId": origId})
+    records = None
+    ids, procs = folder / "collisionRecordsPairOrigIdOfOther", folder / "collisionRecordsPairOrigProcOfOther"
+    if ids.is_file() and procs.is_file():
+        other_id, other_proc = read_list_of_lists(ids), read_list_of_lists(procs)
+        if len(other_id) != n or len(other_proc) != n:
+            raise ReadError(f"{folder}: collision records for {len(other_id)} of {n} particles")
+        records = [np.column_stack([p, i]) for p, i in zip(other_proc, other_id)]
+    return Cloud(float(time), particles, records)
+
+
+# --------------------------------------------------------------- mesh and cell fields
+
+def _faces(path: Path) -> list[np.ndarray]:
+    body = _body(path).strip()
+    m = _COUNTED_LIST.match(body)
+    if not m:
+        raise ReadError(f"{path}: not a face list")
+    return [_inner_values(i) for i in _INNER.finditer(body, m.end(), body.rfind(")"))]
+
+
+def cell_centres(case: Path | str, time: str | None = None) -> np.ndarray:
+    """Cell centres (nCells, 3) from polyMesh: the mean of each cell's face centres.
+
+    Exact for the parallelepiped cells of blockMesh or a graded gmsh box; the
+    points of a moving mesh are taken from ``<time>/polyMesh`` when written.
+    """
+    case = Path(case)
+    mesh = case / "constant" / "polyMesh"
+    points_file = mesh / "points"
+    if time is not None and (case / str(time) / "polyMesh" / "points").is_file():
+        points_file = case / str(time) / "polyMesh" / "points"
+    points = read_list(points_file, 3)
+    faces = _faces(mesh / "faces")
+    owner = read_list(mesh / "owner").astype(np.int64)
+    neighbour = read_list(mesh / "neighbour").astype(np.int64)
+    sizes = np.array([len(f) for f in faces])
+    flat = np.concatenate(faces)
+    face_of = np.repeat(np.arange(len(faces)), sizes)
+    fc = np.zeros((len(faces), 3))
+    np.add.at(fc, face_of, points[flat])
+    fc /= sizes[:, None]
+    ncells = int(max(owner.max(), neighbour.max() if len(neighbour) else -1)) + 1
+    cells = np.concatenate([owner, neighbour])
+    cf = np.concatenate([fc, fc[: len(neighbour)]])
+    cc = np.zeros((ncells, 3))
+    np.add.at(cc, cells, cf)
+    cc /= np.bincount(cells, minlength=ncells)[:, None]
+    return cc
+
+
+_INTERNAL = re.compile(r"internalField\s+(uniform|nonuniform)\s+(.*?);\s*\n\s*boundaryField", re.S)
+
+
+def read_cell_field(case: Path | str, time: str, name: str, ncells: int) -> np.ndarray | None:
+    """A volume field's internal values (ncells,) or (ncells, 3); None if not written."""
+    path = Path(case) / str(time) / name
+    if not path.is_file():
+        return None
+    m = _INTERNAL.search(_body(path))
+    if not m:
+        raise ReadError(f"{path}: no internalField")
+    kind, value = m.groups()
+    if kind == "uniform":
+        v = _numbers(value)
+        return np.full(ncells, v[0]) if v.size == 1 else np.tile(v, (ncells, 1))
+    value = re.sub(r"^List<\w+>\s*", "", value.strip())
+    width = 3 if "List<vector>" in m.group(2) else 1
+    arr = parse_list(value, width)
+    return arr[:, 0] if width == 1 else arr
+
+
+# --------------------------------------------------------------- monitors
+
+def _latest_start(case: Path, name: str, file: str) -> list[Path]:
+    folder = Path(case) / "postProcessing" / name
+    if not folder.is_dir():
+        return []
+    return sorted((p / file for p in folder.iterdir() if (p / file).is_file()),
+                  key=lambda p: float(p.parent.name))
+
+
+def read_dat(case: Path | str, name: str, file: str) -> pd.DataFrame | None:
+    """A function object's table over all its start times (restarts joined).
+
+    Vectors ``(a b c)`` become three columns; rows of a later start replace
+    those of an earlier one from its first time on. Columns: time, c1, c2...
+    """
+    frames = []
+    for path in _latest_start(Path(case), name, file):
+        rows = []
+        for line in path.read_text().splitlines():
+            if not line.strip() or line.lstrip().startswith("#"):
+                continue
+            rows.append(re.findall(_NUMBER, line.replace("(", " ").replace(")", " ")))
+        if rows:
+            width = min(len(r) for r in rows)
+            frames.append(np.array([r[:width] for r in rows], dtype=float))
+    if not frames:
+        return None
+    keep = []
+    for k, arr in enumerate(frames):
+        if k + 1 < len(frames):
+            arr = arr[arr[:, 0] < frames[k + 1][0, 0]]
+        keep.append(arr)
+    width = min(a.shape[1] for a in keep)
+    data = np.concatenate([a[:, :width] for a in keep])
+    return pd.DataFrame(data, columns=["time"] + [f"c{i}" for i in range(1, width)])
+
+
+def probe_locations(case: Path | str, name: str, file: str) -> np.ndarray | None:
+    """The probe locations from a probes file's header, (nProbes, 3)."""
+    paths = _latest_start(Path(case), name, file)
+    if not paths:
+        return None
+    locs = re.findall(rf"^# Probe \d+ \(({_NUMBER}) ({_NUMBER}) ({_NUMBER})\)",
+                      paths[-1].read_text(), re.M)
+    return np.array(locs, dtype=float).reshape(-1, 3)
