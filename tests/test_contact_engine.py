@@ -98,3 +98,26 @@ def test_bad_input_names_the_entry(tmp_path, entry, value):
     assert "FOAM FATAL IO ERROR" in text
     assert f"Entry '{entry}'" in text
     assert "binnedCollisionCoeffs" in text
+
+
+def test_decomposed_run_stops_clearly(tmp_path):
+    """binnedCollision is serial for now: a decomposed run must stop at
+    start-up with a FatalError that says so, not run with contacts missing
+    across the processor boundary."""
+    from fbald.foam import foam_command
+
+    case = bed_case(tmp_path / "par", 10, BOX, CELLS,
+                    dict(deltaT=DT, endTime=DT, pairModel="pairHertzMindlinJKR"))
+    set_collision_model(case, "binnedCollision")
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary;"
+        " object decomposeParDict; }\n"
+        "numberOfSubdomains 2;\nmethod simple;\n"
+        "coeffs { n (2 1 1); delta 0.001; }\n")
+    run_app("decomposePar", case)
+    proc = foam_command("mpirun -np 2 contactDriver -parallel > log.par 2>&1",
+                        cwd=case, timeout=120)
+    log = (case / "log.par").read_text()
+    assert proc.returncode != 0
+    assert "FOAM FATAL ERROR" in log
+    assert "binnedCollision runs serial only" in log

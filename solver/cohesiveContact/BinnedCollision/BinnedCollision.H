@@ -16,7 +16,10 @@ Description
 
     - Positions: the Cartesian position of every parcel is computed once a
       collision sub-step into a contiguous array (pairCollision computes it
-      for each candidate pair from the barycentric coordinates).
+      for each candidate pair from the barycentric coordinates). The
+      project's pairHertzMindlinJKR takes these positions directly (the
+      same values, so the same arithmetic); other pair models are called
+      through the PairModel interface and recompute them.
     - Bins: a uniform grid over the mesh bounds with bins no smaller than
       maxInteractionDistance + skin, so the 27 bins around a parcel's bin
       hold every parcel within that range.
