@@ -27,7 +27,7 @@ import numpy as np
 import pytest
 
 from fbald.foam import foam_command
-from contact_tools import (D, R, MASS, GAMMA, estar, jkr_a_sep, jkr_delta,
+from contact_tools import (set_collision_model, D, R, MASS, GAMMA, estar, jkr_a_sep, jkr_delta,
                            jkr_force_of_overlap, overlap_of, parse_rows,
                            run_app, run_driver, write_case)
 
@@ -120,9 +120,15 @@ def assert_bound_and_jkr(rows, label):
     return delta, F
 
 
-@pytest.fixture
-def case(case_copy):
-    return channel(case_copy("contactPair"))
+@pytest.fixture(params=["pairCollision", "binnedCollision"])
+def case(case_copy, request):
+    """The channel case with either contact engine; binnedCollision with a
+    0.2 um skin, so that its lists are rebuilt many times as the pair
+    drifts (the contact must survive every rebuild)."""
+    c = channel(case_copy("contactPair"))
+    if request.param == "binnedCollision":
+        set_collision_model(c, "binnedCollision", debug=True, skin=2e-7)
+    return c
 
 
 def test_tensile_contact_survives_cell_crossings(case):
@@ -143,6 +149,12 @@ def test_tensile_contact_survives_cell_crossings(case):
               f"negative overlap; {len(np.unique(c))} cells visited")
         assert len(tensile) >= 4
         assert len(np.unique(c)) >= 5
+    # binnedCollision: the contact outlives many rebuilds of its lists
+    log = (case / "log.contactDriver").read_text()
+    builds = len(re.findall(r"binnedCollision: list build", log))
+    if "Selecting collision model binnedCollision" in log:
+        print(f"binnedCollision: {builds} list builds")
+        assert builds >= 10
 
 
 def test_control_no_tension_without_prior_contact(case):
