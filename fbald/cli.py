@@ -86,6 +86,25 @@ def cmd_mesh(args) -> int:
     return 0
 
 
+def cmd_report(args) -> int:
+    from .post.readers import ReadError
+    from .report import write_report
+
+    folders = [Path(c) for c in args.case] or sorted(
+        c for c in (Path(args.cases_root)).iterdir() if (c / "system" / "controlDict").is_file())
+    bad = [str(c) for c in folders if not (c / "system" / "controlDict").is_file()]
+    if bad:
+        print(f"fbald report: not a case: {', '.join(bad)}", file=sys.stderr)
+        return 2
+    try:
+        md = write_report(folders, args.o)
+    except ReadError as err:
+        print(f"fbald report: {err}", file=sys.stderr)
+        return 1
+    print(f"fbald report: {md} and {md.with_suffix('.html')}")
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="fbald", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -127,6 +146,12 @@ def main(argv=None) -> int:
     p.add_argument("--grading", type=float, default=1.0,
                    help="last/first cell width ratio across x (>= 1; 1: uniform)")
     p.set_defaults(func=cmd_mesh)
+
+    p = sub.add_parser("report", help="figures and the comparison with the paper, all cases side by side")
+    p.add_argument("case", nargs="*", help="case folders (default: every case in cases/)")
+    p.add_argument("-o", default="report", help="output folder (default: %(default)s)")
+    p.add_argument("--cases-root", default=str(CASES), help=argparse.SUPPRESS)
+    p.set_defaults(func=cmd_report)
 
     args = parser.parse_args(argv)
     return args.func(args)

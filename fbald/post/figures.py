@@ -1,0 +1,279 @@
+"""The report's figures: matplotlib, all cases on one figure, SI units.
+
+Each function takes the cases' analyses (``CaseAnalysis``) and returns a
+Figure; numbering follows the paper (Figs 4a to 11).
+"""
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def _label(a) -> str:
+    p = a.params
+    if float(p.get("amplitude", 0)) > 0:
+        return f"{a.name} ({float(p['frequency'])/1e3:g} kHz, {float(p['amplitude'])*1e6:g} µm)"
+    return f"{a.name} (no vibration)"
+
+
+def _empty(ax, what: str):
+    ax.text(0.5, 0.5, f"no data: {what}", ha="center", va="center", transform=ax.transAxes,
+            color="0.4")
+
+
+def _mm(ax, x=True):
+    (ax.set_xlabel if x else ax.set_ylabel)("x (m)" if x else "z (m)")
+
+
+def pressure_drop(cases):
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.2))
+    any_ = False
+    for a in cases:
+        if a.pressure is None:
+            continue
+        any_ = True
+        a1.plot(a.pressure["time"], a.pressure["dp"], lw=0.8, label=_label(a))
+        if a.spectrum is not None and len(a.spectrum) > 1:
+            a2.semilogy(a.spectrum["frequency"][1:], a.spectrum["amplitude"][1:] + 1e-12,
+                        lw=0.8, label=a.name)
+        if float(a.params.get("amplitude", 0)) > 0:
+            a2.axvline(float(a.params["frequency"]), color="0.7", ls=":", lw=0.8)
+    if not any_:
+        _empty(a1, "pressureDrop monitor")
+    a1.set_xlabel("time t (s)")
+    a1.set_ylabel("pressure drop Δp (Pa)")
+    a1.set_title("(a) pressure drop, inlet − outlet")
+    a1.legend(fontsize=7)
+    a2.set_xlabel("frequency (Hz)")
+    a2.set_ylabel("amplitude of Δp (Pa)")
+    a2.set_title("spectrum of Δp in the vibration window (dotted: f)")
+    a2.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def gas_energy(cases):
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.2))
+    has_k = False
+    for a in cases:
+        if a.profiles is not None and "k" in a.profiles:
+            has_k = True
+            a1.plot(a.profiles["x"], a.profiles["k"], "o-", ms=3, label=_label(a))
+        if a.phase is not None:
+            a2.semilogy(a.phase["x"], a.phase["E_phase"] + 1e-16, "o-", ms=4, label=_label(a))
+    if not has_k:
+        _empty(a1, "k-ε off (laminar) in every case")
+    a1.set_xlabel("x, distance from the vibrating wall (m)")
+    a1.set_ylabel("gas turbulent kinetic energy k (m²/s²)")
+    a1.set_title("turbulent kinetic energy, mean over z ≤ vibrating height")
+    a2.set_xlabel("x, distance from the vibrating wall (m)")
+    a2.set_ylabel("phase-resolved energy ½⟨|ũ′|²⟩ (m²/s²)")
+    a2.set_title("gas-velocity fluctuation energy at the probes (mid vibrating height)")
+    for ax in (a1, a2):
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def _row(cases, width=3.2, height=5.0):
+    n = max(len(cases), 1)
+    fig, axes = plt.subplots(1, n, figsize=(width * n, height), squeeze=False)
+    return fig, axes[0]
+
+
+def _xz(gas, column):
+    """A cell column averaged over y on the (x, z) grid of the cell centres."""
+    g = gas.assign(xr=gas["x"].round(9), zr=gas["z"].round(9))
+    tab = g.groupby(["zr", "xr"])[column].mean().unstack()
+    return tab.columns.to_numpy(), tab.index.to_numpy(), tab.to_numpy()
+
+
+def gas_velocity(cases):
+    fig, axes = _row(cases)
+    for ax, a in zip(axes, cases):
+        if a.gas is None or "Ux" not in a.gas:
+            _empty(ax, "U.gas")
+            continue
+        H = 2 * float(a.params["vibratingHeight"])
+        x, z, ux = _xz(a.gas, "Ux")
+        _, _, uz = _xz(a.gas, "Uz")
+        keep = z <= H
+        mag = np.hypot(ux, uz)[keep]
+        q = ax.quiver(*np.meshgrid(x, z[keep]), ux[keep], uz[keep], mag, cmap="viridis")
+        fig.colorbar(q, ax=ax, label="|U_gas| in x-z (m/s)")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("z (m)")
+        ax.set_title(f"{a.name}, t = {a.time if a.time is not None else float('nan'):.3g} s", fontsize=9)
+        ax.set_aspect("equal")
+    fig.suptitle("gas velocity vectors (lower part of the column)")
+    fig.tight_layout()
+    return fig
+
+
+def particle_velocity(cases):
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.2), gridspec_kw={"width_ratios": [1, 2]})
+    names, means = [], []
+    for a in cases:
+        if "mean_speed" in a.values:
+            names.append(a.name)
+            means.append(a.values["mean_speed"])
+        if a.profiles is not None and "speed" in a.profiles:
+            a2.plot(a.profiles["x"], a.profiles["speed"], "o-", ms=3, label=_label(a))
+    if names:
+        a1.bar(range(len(names)), means)
+        a1.set_xticks(range(len(names)), names, rotation=30, ha="right", fontsize=8)
+    else:
+        _empty(a1, "particles")
+    a1.set_ylabel("mean particle speed |U_p| (m/s)")
+    a1.set_title("mean over all particles")
+    a2.set_xlabel("x, distance from the vibrating wall (m)")
+    a2.set_ylabel("mean particle speed |U_p| (m/s)")
+    a2.set_title("along x (particles with z ≤ vibrating height)")
+    if a2.get_legend_handles_labels()[0]:
+        a2.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def solid_fraction_contours(cases):
+    fig, axes = _row(cases)
+    for ax, a in zip(axes, cases):
+        if a.gas is None or "solid" not in a.gas:
+            _empty(ax, "alpha.gas")
+            continue
+        H = 2 * float(a.params["vibratingHeight"])
+        x, z, s = _xz(a.gas, "solid")
+        keep = z <= H
+        m = ax.pcolormesh(x, z[keep], s[keep], shading="nearest", cmap="magma_r", vmin=0)
+        fig.colorbar(m, ax=ax, label="solid volume fraction (-)")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("z (m)")
+        ax.set_title(a.name, fontsize=9)
+        ax.set_aspect("equal")
+    fig.suptitle("solid volume fraction, 1 − alpha.gas (lower part of the column)")
+    fig.tight_layout()
+    return fig
+
+
+def _profile(cases, column, ylabel, title):
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for a in cases:
+        if a.profiles is not None and column in a.profiles:
+            ax.plot(a.profiles["x"], a.profiles[column], "o-", ms=3, label=_label(a))
+    if not ax.get_legend_handles_labels()[0]:
+        _empty(ax, column)
+    else:
+        ax.legend(fontsize=7)
+    ax.set_xlabel("x, distance from the vibrating wall (m)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    fig.tight_layout()
+    return fig
+
+
+def solid_fraction_profile(cases):
+    return _profile(cases, "solid_gas", "solid volume fraction (-)",
+                    "solid fraction along x, mean over z ≤ vibrating height")
+
+
+def cn_along_x(cases):
+    return _profile(cases, "cn", "mean coordination number (-)",
+                    "coordination number along x (z ≤ vibrating height)")
+
+
+def cn_time(cases):
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for a in cases:
+        if a.cn_time is not None:
+            ax.plot(a.cn_time["time"], a.cn_time["mean_cn"], "o-", ms=3, label=_label(a))
+            if float(a.params.get("amplitude", 0)) > 0:
+                ax.axvline(float(a.params["vibrationStart"]), color="0.8", ls=":")
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7)
+    else:
+        _empty(ax, "particles")
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("mean coordination number (-)")
+    ax.set_title("mean coordination number (dotted: vibration start)")
+    fig.tight_layout()
+    return fig
+
+
+def distributions(cases):
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.2))
+    n = max(len(cases), 1)
+    w = 0.8 / n
+    for k, a in enumerate(cases):
+        if a.cn_dist is not None:
+            a1.bar(a.cn_dist["cn"] + (k - (n - 1) / 2) * w, a.cn_dist["probability"], w,
+                   label=a.name)
+        if a.size_dist is not None:
+            a2.loglog(a.size_dist["size"], a.size_dist["probability"], "o-", ms=3, label=a.name)
+    a1.set_xlabel("coordination number (-)")
+    a1.set_ylabel("probability (of a particle)")
+    a1.set_title(f"coordination number at the analysis time")
+    a2.set_xlabel("agglomerate size (primary particles)")
+    a2.set_ylabel("probability (of an agglomerate)")
+    a2.set_title("agglomerate size (connected components of the contact graph)")
+    for ax in (a1, a2):
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def bed_and_elutriation(cases):
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.2))
+    for a in cases:
+        if a.bed is not None:
+            a1.plot(a.bed["time"], a.bed["height"], lw=0.9, label=_label(a))
+        if a.cloud is not None:
+            a2.plot(a.cloud["time"], a.cloud["elutriated"], lw=0.9, label=_label(a))
+    a1.set_xlabel("time t (s)")
+    a1.set_ylabel("bed height (m)")
+    a1.set_title("top of the cells with solid fraction > 0.1")
+    a2.set_xlabel("time t (s)")
+    a2.set_ylabel("elutriated mass (kg)")
+    a2.set_title("mass that left through the outlet")
+    for ax, what in ((a1, "bedHeight monitor"), (a2, "cloudStatistics monitor")):
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+        else:
+            _empty(ax, what)
+    fig.tight_layout()
+    return fig
+
+
+#: file name, caption, function
+FIGURES = [
+    ("fig4a_pressure_drop.png", "Fig. 4a: pressure drop against time and its spectrum", pressure_drop),
+    ("fig5_gas_energy.png", "Fig. 5: gas turbulent kinetic energy along x (k-ε cases) and the "
+     "phase-resolved energy of the gas velocity fluctuation along x (every case)", gas_energy),
+    ("fig6_gas_velocity.png", "Fig. 6: gas velocity vectors", gas_velocity),
+    ("fig7_particle_velocity.png", "Fig. 7: particle velocity, mean and along x", particle_velocity),
+    ("fig8a_solid_fraction.png", "Fig. 8a: solid volume fraction", solid_fraction_contours),
+    ("fig8b_solid_fraction_x.png", "Fig. 8b,c: solid volume fraction along x", solid_fraction_profile),
+    ("fig9_cn_time.png", "Fig. 9: mean coordination number against time", cn_time),
+    ("fig10_distributions.png", "Fig. 10: distributions of coordination number and agglomerate size",
+     distributions),
+    ("fig11_cn_x.png", "Fig. 11: mean coordination number along x", cn_along_x),
+    ("bed_elutriation.png", "Bed height and elutriated mass against time", bed_and_elutriation),
+]
+
+
+def write_all(cases, folder) -> list[tuple[str, str]]:
+    """Write every figure into ``folder``; returns [(file name, caption)]."""
+    from pathlib import Path
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    out = []
+    for name, caption, make in FIGURES:
+        fig = make(cases)
+        fig.savefig(folder / name, dpi=110)
+        plt.close(fig)
+        out.append((name, caption))
+    return out

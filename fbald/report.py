@@ -1,0 +1,188 @@
+"""``fbald report``: every case's figures side by side and the comparison
+with the paper's published values, as Markdown (PNG figures) and HTML.
+
+The report is built as a list of blocks (heading, text, table, figure) and
+rendered twice, so the two versions say the same thing.
+"""
+from __future__ import annotations
+
+import html
+import math
+import time
+from pathlib import Path
+
+from . import scene
+from .post import figures
+from .post.case import CaseAnalysis, analyse
+
+#: The paper's published values (section 3), the case each belongs to and
+#: the key of our value in CaseAnalysis.values
+PAPER = [
+    ("steady pressure drop (Pa)", "~3.8", "base", "steady_dp"),
+    ("pressure fluctuation amplitude at f (Pa)", "~3", "f20kHz_A20um", "dp_amp_f"),
+    ("mean coordination number, no vibration", "~3", "base", "mean_cn"),
+    ("P(CN = 0), no vibration", "0.015", "base", "p_cn0"),
+    ("P(CN = 0), 20 kHz / 20 µm", "0.075", "f20kHz_A20um", "p_cn0"),
+    ("max TKE along x, 20 kHz / 30 µm (m²/s²)", "~200", "f20kHz_A30um", "max_k_x"),
+    ("mean particle speed, 20 kHz / 30 µm (m/s)", "0.05", "f20kHz_A30um", "mean_speed"),
+    ("max particle speed along x, 20 kHz / 30 µm (m/s)", "0.17", "f20kHz_A30um", "max_speed_x"),
+]
+
+PAPER_PARTICLES = 43000
+PAPER_TIME = 0.7
+
+
+def _fmt(v) -> str:
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "-"
+    return f"{v:.3g}"
+
+
+def why_different(a: CaseAnalysis | None, key: str) -> str:
+    """Why our number may differ, from the case's size and fbald scene's choices."""
+    if a is None:
+        return "case not in this report"
+    p = a.params
+    reasons = []
+    n = int(p.get("nParticles", 0))
+    if n < PAPER_PARTICLES:
+        reasons.append(f"{n} particles, not {PAPER_PARTICLES}")
+    if a.time is not None and a.time < 0.5 * PAPER_TIME:
+        reasons.append(f"analysed at {a.time:.3g} s, not {PAPER_TIME} s "
+                       f"(vibration from {float(p.get('vibrationStart', 0)):.3g} s, not 0.5 s)")
+    ch = {c.topic: c for c in scene.choices(p)}
+    if key == "max_k_x":
+        if p.get("simulationType") != "RAS":
+            reasons.append("laminar (fbald scene: " + ch["turbulence"].reason.split(";")[0]
+                           + "): no k; the phase-resolved energy of Fig. 5 stands in")
+        else:
+            reasons.append("k-ε as in the paper, at a bed Reynolds number where it has no "
+                           "turbulence to model")
+    if key in ("steady_dp", "dp_amp_f"):
+        reasons.append(f"inlet {float(p['Uinlet']):g} m/s (the paper's 2.3; its 3.1 says 0.4)")
+        reasons.append("weight/area at fraction 0.6 is ~3.2 Pa for the paper's bed: the "
+                       "drop scales with the bed mass per area, here "
+                       f"{n} particles over {float(p['Lx'])*1e3:g} x {float(p['Ly'])*1e3:g} mm")
+    if key in ("mean_cn", "p_cn0"):
+        reasons.append(f"contacts by the {a.criterion or '?'} criterion (JKR records until the "
+                       "separation overlap); the paper does not say how it counts")
+    if key in ("dp_amp_f", "max_speed_x", "mean_speed", "p_cn0") and "near-wall mesh" in ch:
+        reasons.append("near-wall mesh " + ch["near-wall mesh"].choice)
+    if "drag" in ch and key in ("steady_dp", "mean_speed", "max_speed_x"):
+        reasons.append(ch["drag"].choice + f" (Cc = {scene.numbers(p)[0]['Cc'].value:.2f}); "
+                       "the stock drag has none")
+    return "; ".join(reasons)
+
+
+def comparison(cases: list[CaseAnalysis]) -> list[list[str]]:
+    by_name = {a.name: a for a in cases}
+    rows = []
+    for what, paper, name, key in PAPER:
+        a = by_name.get(name)
+        ours = a.values.get(key) if a is not None else None
+        if key == "max_k_x" and a is not None and ours is None and "max_phase_energy" in a.values:
+            ours_text = f"- (phase-resolved energy: {_fmt(a.values['max_phase_energy'])})"
+        else:
+            ours_text = _fmt(ours)
+        rows.append([what, paper, ours_text, name, why_different(a, key)])
+    return rows
+
+
+def case_table(cases: list[CaseAnalysis]) -> list[list[str]]:
+    rows = []
+    for a in cases:
+        p, v = a.params, a.values
+        rows.append([a.name, f"{float(p['frequency'])/1e3:g}", f"{float(p['amplitude'])*1e6:g}",
+                     str(p.get("simulationType", "?")), _fmt(a.time), str(v.get("particles", "-")),
+                     _fmt(v.get("steady_dp")), _fmt(v.get("dp_amp_f")), _fmt(v.get("mean_cn")),
+                     _fmt(v.get("p_cn0")), str(v.get("agglomerates", "-")), str(v.get("largest", "-")),
+                     _fmt(v.get("mean_speed")), _fmt(v.get("max_speed_x")),
+                     _fmt(v.get("max_phase_energy")), _fmt(v.get("max_k_x"))])
+    return rows
+
+
+CASE_HEAD = ["case", "f (kHz)", "A (µm)", "gas model", "analysis t (s)", "particles",
+             "steady Δp (Pa)", "Δp amplitude at f (Pa)", "mean CN", "P(CN=0)", "agglomerates",
+             "largest (particles)", "mean speed (m/s)", "max speed along x (m/s)",
+             "max phase-resolved energy (m²/s²)", "max k along x (m²/s²)"]
+COMPARE_HEAD = ["quantity", "paper", "ours", "case", "why ours may differ"]
+
+
+def blocks(cases: list[CaseAnalysis], figs: list[tuple[str, str]], seconds: float) -> list:
+    out = [("h1", "fbald report: ultrasonic-vibration-assisted fluidized bed"),
+           ("p", f"{len(cases)} cases: " + ", ".join(a.name for a in cases) + ". "
+            "Statistics at each case's latest written time; profiles along x over the vibrating "
+            "section's height; contacts from the solver's collision records "
+            "(pairHertzMindlinJKR keeps one until the JKR separation overlap). "
+            f"Post-processing took {seconds:.1f} s."),
+           ("h2", "Our values next to the paper's"),
+           ("table", COMPARE_HEAD, comparison(cases)),
+           ("h2", "Cases"),
+           ("table", CASE_HEAD, case_table(cases))]
+    notes = [f"{a.name}: {n}" for a in cases for n in a.notes]
+    if notes:
+        out.append(("p", "Notes: " + "; ".join(notes)))
+    out.append(("h2", "Figures"))
+    for name, caption in figs:
+        out.append(("h3", caption))
+        out.append(("img", name, caption))
+    return out
+
+
+def markdown(bl) -> str:
+    lines = []
+    for b in bl:
+        kind = b[0]
+        if kind in ("h1", "h2", "h3"):
+            lines += ["#" * int(kind[1]) + " " + b[1], ""]
+        elif kind == "p":
+            lines += [b[1], ""]
+        elif kind == "table":
+            esc = lambda s: str(s).replace("|", "\\|")  # noqa: E731
+            lines.append("| " + " | ".join(map(esc, b[1])) + " |")
+            lines.append("|" + "---|" * len(b[1]))
+            lines += ["| " + " | ".join(map(esc, r)) + " |" for r in b[2]]
+            lines.append("")
+        elif kind == "img":
+            lines += [f"![{b[2]}]({b[1]})", ""]
+    return "\n".join(lines)
+
+
+def html_page(bl) -> str:
+    e = html.escape
+    body = []
+    for b in bl:
+        kind = b[0]
+        if kind in ("h1", "h2", "h3"):
+            body.append(f"<{kind}>{e(b[1])}</{kind}>")
+        elif kind == "p":
+            body.append(f"<p>{e(b[1])}</p>")
+        elif kind == "table":
+            head = "".join(f"<th>{e(h)}</th>" for h in b[1])
+            rows = "".join("<tr>" + "".join(f"<td>{e(str(c))}</td>" for c in r) + "</tr>" for r in b[2])
+            body.append(f"<table><thead><tr>{head}</tr></thead><tbody>{rows}</tbody></table>")
+        elif kind == "img":
+            body.append(f'<figure><img src="{e(b[1])}" alt="{e(b[2])}"><figcaption>{e(b[2])}'
+                        "</figcaption></figure>")
+    style = ("body{font-family:sans-serif;max-width:1400px;margin:2em auto}"
+             "table{border-collapse:collapse;font-size:0.85em}td,th{border:1px solid #bbb;"
+             "padding:3px 6px;vertical-align:top}img{max-width:100%}")
+    return ("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>fbald report</title>"
+            f"<style>{style}</style></head><body>\n" + "\n".join(body) + "\n</body></html>\n")
+
+
+def write_report(case_dirs, out, progress=print) -> Path:
+    """Analyse the cases, write the figures, report.md and report.html into out."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    cases = []
+    for c in case_dirs:
+        progress(f"fbald report: analysing {c}")
+        cases.append(analyse(c))
+    progress(f"fbald report: figures -> {out}")
+    figs = figures.write_all(cases, out)
+    bl = blocks(cases, figs, time.perf_counter() - t0)
+    (out / "report.md").write_text(markdown(bl))
+    (out / "report.html").write_text(html_page(bl))
+    return out / "report.md"
