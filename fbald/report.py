@@ -48,8 +48,9 @@ def why_different(a: CaseAnalysis | None, key: str) -> str:
     if n < PAPER_PARTICLES:
         reasons.append(f"{n} particles, not {PAPER_PARTICLES}")
     if a.time is not None and a.time < 0.5 * PAPER_TIME:
-        reasons.append(f"analysed at {a.time:.3g} s, not {PAPER_TIME} s "
-                       f"(vibration from {float(p.get('vibrationStart', 0)):.3g} s, not 0.5 s)")
+        reasons.append(f"analysed at {a.time:.3g} s, not {PAPER_TIME} s"
+                       + (f" (vibration from {float(p['vibrationStart']):.3g} s, not 0.5 s)"
+                          if float(p.get("amplitude", 0)) > 0 else ""))
     ch = {c.topic: c for c in scene.choices(p)}
     if key == "max_k_x":
         if p.get("simulationType") != "RAS":
@@ -59,7 +60,7 @@ def why_different(a: CaseAnalysis | None, key: str) -> str:
             reasons.append("k-ε as in the paper, at a bed Reynolds number where it has no "
                            "turbulence to model")
     if key in ("steady_dp", "dp_amp_f"):
-        reasons.append(f"inlet {float(p['Uinlet']):g} m/s (the paper's 2.3; its 3.1 says 0.4)")
+        reasons.append(f"inlet {float(p['Uinlet']):g} m/s (as the paper's §2.3; its §3.1 says 0.4)")
         reasons.append("weight/area at fraction 0.6 is ~3.2 Pa for the paper's bed: the "
                        "drop scales with the bed mass per area, here "
                        f"{n} particles over {float(p['Lx'])*1e3:g} x {float(p['Ly'])*1e3:g} mm")

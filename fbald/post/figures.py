@@ -10,6 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
 
 
 def _label(a) -> str:
@@ -79,15 +80,21 @@ def gas_energy(cases):
     return fig
 
 
-def _row(cases, width=3.2, height=5.0):
+def _row(cases, width=3.6, height=5.0):
     n = max(len(cases), 1)
-    fig, axes = plt.subplots(1, n, figsize=(width * n, height), squeeze=False)
+    fig, axes = plt.subplots(1, n, figsize=(max(width * n, 7), height), squeeze=False)
     return fig, axes[0]
 
 
-def _xz(gas, column):
-    """A cell column averaged over y on the (x, z) grid of the cell centres."""
-    g = gas.assign(xr=gas["x"].round(9), zr=gas["z"].round(9))
+def _xz(gas, column, p):
+    """A cell field averaged over y on the (x, z) grid of the undeformed mesh.
+
+    Columns are the nx slabs of width Lx/nx (cells next to a moving wall
+    keep their column); rows are the distinct cell heights (to 1 um).
+    """
+    dx = float(p["Lx"]) / int(p["nx"])
+    ix = np.clip(np.floor(gas["x"].to_numpy() / dx), 0, int(p["nx"]) - 1)
+    g = gas.assign(xr=(ix + 0.5) * dx, zr=gas["z"].round(6))
     tab = g.groupby(["zr", "xr"])[column].mean().unstack()
     return tab.columns.to_numpy(), tab.index.to_numpy(), tab.to_numpy()
 
@@ -99,17 +106,23 @@ def gas_velocity(cases):
             _empty(ax, "U.gas")
             continue
         H = 2 * float(a.params["vibratingHeight"])
-        x, z, ux = _xz(a.gas, "Ux")
-        _, _, uz = _xz(a.gas, "Uz")
+        x, z, ux = _xz(a.gas, "Ux", a.params)
+        _, _, uz = _xz(a.gas, "Uz", a.params)
         keep = z <= H
         mag = np.hypot(ux, uz)[keep]
-        q = ax.quiver(*np.meshgrid(x, z[keep]), ux[keep], uz[keep], mag, cmap="viridis")
+        # arrows show the direction, the colour the speed (it spans decades
+        # between the wall's neighbourhood and the rest)
+        unit = np.where(mag > 0, 1 / np.where(mag > 0, mag, 1), 0)
+        pos = mag[mag > 0]
+        norm = LogNorm(pos.min(), max(pos.max(), 1.0001 * pos.min())) if pos.size else None
+        q = ax.quiver(*np.meshgrid(x, z[keep]), ux[keep] * unit, uz[keep] * unit, mag,
+                      cmap="viridis", norm=norm, pivot="mid", angles="xy", scale_units="xy",
+                      scale=1 / (0.8 * (x[1] - x[0] if len(x) > 1 else 1)), width=0.006)
         fig.colorbar(q, ax=ax, label="|U_gas| in x-z (m/s)")
         ax.set_xlabel("x (m)")
         ax.set_ylabel("z (m)")
         ax.set_title(f"{a.name}, t = {a.time if a.time is not None else float('nan'):.3g} s", fontsize=9)
-        ax.set_aspect("equal")
-    fig.suptitle("gas velocity vectors (lower part of the column)")
+    fig.suptitle("gas velocity: direction (arrows) and speed (colour), lower part of the column")
     fig.tight_layout()
     return fig
 
@@ -146,14 +159,13 @@ def solid_fraction_contours(cases):
             _empty(ax, "alpha.gas")
             continue
         H = 2 * float(a.params["vibratingHeight"])
-        x, z, s = _xz(a.gas, "solid")
+        x, z, s = _xz(a.gas, "solid", a.params)
         keep = z <= H
         m = ax.pcolormesh(x, z[keep], s[keep], shading="nearest", cmap="magma_r", vmin=0)
         fig.colorbar(m, ax=ax, label="solid volume fraction (-)")
         ax.set_xlabel("x (m)")
         ax.set_ylabel("z (m)")
         ax.set_title(a.name, fontsize=9)
-        ax.set_aspect("equal")
     fig.suptitle("solid volume fraction, 1 − alpha.gas (lower part of the column)")
     fig.tight_layout()
     return fig
@@ -265,6 +277,16 @@ FIGURES = [
 ]
 
 
+def _sci(fig):
+    """Scientific tick labels (an offset ×10^n) where values are small or large."""
+    for ax in fig.axes:
+        for axis in ("x", "y"):
+            try:
+                ax.ticklabel_format(axis=axis, style="sci", scilimits=(-2, 3), useMathText=True)
+            except AttributeError:  # log or categorical axis
+                pass
+
+
 def write_all(cases, folder) -> list[tuple[str, str]]:
     """Write every figure into ``folder``; returns [(file name, caption)]."""
     from pathlib import Path
@@ -273,6 +295,7 @@ def write_all(cases, folder) -> list[tuple[str, str]]:
     out = []
     for name, caption, make in FIGURES:
         fig = make(cases)
+        _sci(fig)
         fig.savefig(folder / name, dpi=110)
         plt.close(fig)
         out.append((name, caption))
