@@ -13,7 +13,9 @@ from pathlib import Path
 
 from . import scene
 from .post import figures
+from .parameters import read_parameters
 from .post.case import CaseAnalysis, analyse
+from .post.readers import ReadError
 
 #: The paper's published values (section 3), the case each belongs to and
 #: the key of our value in CaseAnalysis.values
@@ -180,7 +182,13 @@ def write_report(case_dirs, out, progress=print) -> Path:
     cases = []
     for c in case_dirs:
         progress(f"fbald report: analysing {c}")
-        cases.append(analyse(c))
+        try:
+            cases.append(analyse(c))
+        except ReadError as err:
+            # one unreadable case does not hide the others
+            a = CaseAnalysis(Path(c).name, read_parameters(c))
+            a.notes.append(f"not analysed: {err}")
+            cases.append(a)
     progress(f"fbald report: figures -> {out}")
     figs = figures.write_all(cases, out)
     bl = blocks(cases, figs, time.perf_counter() - t0)
