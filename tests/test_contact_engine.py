@@ -22,7 +22,8 @@ import re
 import numpy as np
 import pytest
 
-from contact_tools import D, bed_case, parse_rows, set_collision_model, set_end_time
+from contact_tools import (D, bed_case, parse_rows, set_collision_model,
+                           set_end_time, write_case)
 from fbald.foam import FoamError, run_app
 
 BOX = (3e-3, 4e-4, 1e-3)
@@ -100,24 +101,109 @@ def test_bad_input_names_the_entry(tmp_path, entry, value):
     assert "binnedCollisionCoeffs" in text
 
 
-def test_decomposed_run_stops_clearly(tmp_path):
-    """binnedCollision is serial for now: a decomposed run must stop at
-    start-up with a FatalError that says so, not run with contacts missing
-    across the processor boundary."""
+
+# ------------------------------------------------------------ decomposed run
+def set_control(case, **entries):
+    cd = case / "system" / "controlDict"
+    text = cd.read_text()
+    for k, v in entries.items():
+        text, n = re.subn(rf"^{k}\s+\S+;", f"{k} {v};", text, flags=re.M)
+        assert n == 1, k
+    cd.write_text(text)
+
+
+def field_rows(tdir, name):
+    """Rows of an ascii lagrangian field of the cloud, as strings."""
+    text = (tdir / "lagrangian" / "kinematicCloud" / name).read_text()
+    body = text.split("FoamFile", 1)[1].split("}", 1)[1]
+    m = re.search(r"\n(\d+)\s*\n\(\n(.*?)\n\)\s*\n", body, flags=re.S)
+    if m is None:
+        return []
+    lines = m.group(2).splitlines()
+    assert len(lines) == int(m.group(1))
+    return lines
+
+
+def cloud_state(tdirs):
+    """{origId: (position, f, sorted partner origIds)} over the time
+    folders of all processors."""
+    out = {}
+    for tdir in tdirs:
+        ids = [int(v) for v in field_rows(tdir, "origId")]
+        pos = [np.array(l.strip("(").split(")")[0].split(), dtype=float)
+               for l in field_rows(tdir, "positions")]
+        f = [np.array(l.strip("()").split(), dtype=float)
+             for l in field_rows(tdir, "f")]
+        other = field_rows(tdir, "collisionRecordsPairOrigIdOfOther")
+        for k, i in enumerate(ids):
+            partners = re.sub(r"^\d+", "", other[k]).strip("()").split()
+            out[i] = (pos[k], f[k], sorted(int(v) for v in partners))
+    return out
+
+
+@pytest.mark.parametrize("pair, wall", [
+    ("pairHertzMindlinJKR", "wallHertzMindlin"),
+    ("pairSpringSliderDashpot", "wallSpringSliderDashpot"),
+])
+def test_decomposed_run_keeps_every_contact(tmp_path, pair, wall):
+    """The bed split in two at x = 1.5 mm (simple decomposition, 2 ranks;
+    the boundary cuts a column of the lattice, about 17 contacts across it)
+    against the serial run from the same written state, 200 steps on. Same
+    contacts (the partners of every parcel, from the written collision
+    records), same forces and total force, positions within round-off (the
+    same 1e-9 d bound as above; measured 2e-14 d)."""
     from fbald.foam import foam_command
 
-    case = bed_case(tmp_path / "par", 10, BOX, CELLS,
-                    dict(deltaT=DT, endTime=DT, pairModel="pairHertzMindlinJKR"))
-    set_collision_model(case, "binnedCollision")
+    steps0, steps = 20, 200
+    case = bed_case(tmp_path / "bed", 2000, BOX, CELLS,
+                    dict(deltaT=DT, endTime=steps0 * DT, pairModel=pair),
+                    wall=wall, u_sd=0.03)
+    set_collision_model(case, "binnedCollision", debug=True, skin=5e-7)
+    set_control(case, writeInterval=steps0)
+    run_app("contactDriver", case)
+    t0 = f"{steps0 * DT:g}"
+    assert (case / t0 / "lagrangian").is_dir()
+
     (case / "system" / "decomposeParDict").write_text(
         "FoamFile { version 2.0; format ascii; class dictionary;"
         " object decomposeParDict; }\n"
         "numberOfSubdomains 2;\nmethod simple;\n"
         "coeffs { n (2 1 1); delta 0.001; }\n")
-    run_app("decomposePar", case)
+    set_control(case, startFrom="latestTime", writeInterval=steps0 + steps)
+    write_case(case, dict(deltaT=DT, endTime=(steps0 + steps) * DT,
+                          pairModel=pair), [],
+               print_every=10**9)
+    run_app("decomposePar", case, "-latestTime")
     proc = foam_command("mpirun -np 2 contactDriver -parallel > log.par 2>&1",
-                        cwd=case, timeout=120)
+                        cwd=case, timeout=300)
     log = (case / "log.par").read_text()
-    assert proc.returncode != 0
-    assert "FOAM FATAL ERROR" in log
-    assert "binnedCollision runs serial only" in log
+    assert proc.returncode == 0 and "FOAM FATAL" not in log, log[-3000:]
+    halo = [int(m) for m in re.findall(r"(\d+) halo copies", log)]
+    run_app("contactDriver", case, log="log.serial")
+
+    t1 = f"{(steps0 + steps) * DT:g}"
+    serial = cloud_state([case / t1])
+    par = cloud_state([case / f"processor{r}" / t1 for r in (0, 1)])
+    assert serial.keys() == par.keys() and len(serial) == 2000
+    across = 0
+    owner = {}
+    for r in (0, 1):
+        for i in field_rows(case / f"processor{r}" / t1, "origId"):
+            owner[int(i)] = r
+    for i, (x, f, partners) in serial.items():
+        assert par[i][2] == partners, f"partners of parcel {i}"
+        across += sum(owner[j] != owner[i] for j in partners)
+    n_contacts = sum(len(v[2]) for v in serial.values()) // 2
+    dx = max(np.abs(serial[i][0] - par[i][0]).max() for i in serial)
+    f_ser = np.sum([v[1] for v in serial.values()], axis=0)
+    f_par = np.sum([v[1] for v in par.values()], axis=0)
+    fmax = max(np.abs(v[1]).max() for v in serial.values())
+    df = max(np.abs(serial[i][1] - par[i][1]).max() for i in serial)
+    print(f"decomposed, {pair}: {n_contacts} contacts, {across // 2} across the"
+          f" processor boundary, halo copies per rank {halo[:2]};"
+          f" max |dx| = {dx / D:.2e} d, max |df| = {df:.2e} N (max |f| {fmax:.2e}),"
+          f" total force serial {f_ser} parallel {f_par}")
+    assert across // 2 >= 10
+    assert dx < 1e-9 * D
+    assert df < 1e-6 * fmax
+    np.testing.assert_allclose(f_par, f_ser, rtol=0, atol=1e-9 * fmax)

@@ -7,6 +7,9 @@
 #include "WallModel.H"
 #include "PairHertzMindlinJKR.H"
 #include "wallPolyPatch.H"
+#include "cyclicPolyPatch.H"
+#include "PstreamBuffers.H"
+#include "vectorTensorTransform.H"
 #include "volFields.H"
 #include "contactCoeffs.H"
 
@@ -74,6 +77,19 @@ struct binGrid
         return i + n[0]*(j + n[1]*k);
     }
 };
+
+//- Squared distance of a point from a box (zero inside)
+inline scalar distanceSqr(const boundBox& bb, const point& x)
+{
+    scalar d2 = 0;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar below = bb.min()[d] - x[d];
+        const scalar above = x[d] - bb.max()[d];
+        d2 += sqr(max(max(below, above), scalar(0)));
+    }
+    return d2;
+}
 
 } // End namespace binnedCollisionDetail
 } // End namespace Foam
@@ -395,6 +411,11 @@ void Foam::BinnedCollision<CloudType>::buildLists()
         }
     }
 
+    if (Pstream::parRun())
+    {
+        buildSendLists();
+    }
+
     valid_ = true;
     ++nBuilds_;
 
@@ -405,6 +426,154 @@ void Foam::BinnedCollision<CloudType>::buildLists()
             << pairNeighbours_.size() << " listed pairs, "
             << wallNeighbours_.size() << " parcel-wall face candidates, "
             << nBins << " bins" << endl;
+    }
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::buildSendLists()
+{
+    const label nProcs = Pstream::nProcs();
+    const label myProc = Pstream::myProcNo();
+
+    procBounds_.setSize(nProcs);
+    procBounds_[myProc] = boundBox(this->owner().mesh().points(), false);
+    Pstream::gatherList(procBounds_);
+    Pstream::scatterList(procBounds_);
+
+    // Within range now, and still within range after moving skin/2
+    const scalar rangeSqr = sqr(maxInteractionDistance_ + skin_);
+
+    sendLists_.setSize(nProcs);
+    forAll(sendLists_, proci)
+    {
+        sendLists_[proci].clear();
+        if (proci == myProc)
+        {
+            continue;
+        }
+        forAll(positions_, i)
+        {
+            if
+            (
+                binnedCollisionDetail::distanceSqr
+                (
+                    procBounds_[proci],
+                    positions_[i]
+                ) < rangeSqr
+            )
+            {
+                sendLists_[proci].append(i);
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::exchangeHalo()
+{
+    const polyMesh& mesh = this->owner().mesh();
+    const label myProc = Pstream::myProcNo();
+    const vectorTensorTransform identity;
+
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+
+    forAll(sendLists_, proci)
+    {
+        if (proci == myProc)
+        {
+            continue;
+        }
+        UOPstream toProc(proci, pBufs);
+        const labelList& send = sendLists_[proci];
+        toProc << send.size();
+        for (const label i : send)
+        {
+            // A copy with its position stored in place of the barycentric
+            // coordinates, as pairCollision refers particles
+            autoPtr<particle> copy(parcels_[i]->clone());
+            parcelType& q = refCast<parcelType>(copy());
+            q.prepareForInteractionListReferral(identity);
+            toProc << q;
+        }
+    }
+
+    pBufs.finishedSends();
+
+    halo_.clear();
+    haloPositions_.clear();
+
+    DynamicList<parcelType*> received;
+    forAll(sendLists_, proci)
+    {
+        if (proci == myProc)
+        {
+            continue;
+        }
+        UIPstream fromProc(proci, pBufs);
+        label n = 0;
+        fromProc >> n;
+        for (label k = 0; k < n; ++k)
+        {
+            parcelType* qPtr =
+                typename parcelType::iNew(mesh)(fromProc).ptr();
+            const barycentric& c = qPtr->coordinates();
+            haloPositions_.append(point(c.b(), c.c(), c.d()));
+            qPtr->correctAfterInteractionListReferral(0);
+            received.append(qPtr);
+        }
+    }
+
+    halo_.setSize(received.size());
+    forAll(received, h)
+    {
+        halo_.set(h, received[h]);
+    }
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::buildHaloLists()
+{
+    const scalar listRangeSqr = sqr(maxInteractionDistance_ + skin_);
+    const label nParcels = parcels_.size();
+
+    // Only parcels that other processors see can meet their halo copies
+    boolList nearBoundary(nParcels, false);
+    forAll(sendLists_, proci)
+    {
+        for (const label i : sendLists_[proci])
+        {
+            nearBoundary[i] = true;
+        }
+    }
+
+    haloStart_.setSize(nParcels + 1);
+    haloNeighbours_.clear();
+    for (label i = 0; i < nParcels; ++i)
+    {
+        haloStart_[i] = haloNeighbours_.size();
+        if (!nearBoundary[i])
+        {
+            continue;
+        }
+        const point& x = positions_[i];
+        forAll(haloPositions_, h)
+        {
+            if (magSqr(haloPositions_[h] - x) < listRangeSqr)
+            {
+                haloNeighbours_.append(h);
+            }
+        }
+    }
+    haloStart_[nParcels] = haloNeighbours_.size();
+
+    if (debug)
+    {
+        Pout<< "    " << typeName << ": " << halo_.size()
+            << " halo copies, " << haloNeighbours_.size()
+            << " listed real-halo pairs" << endl;
     }
 }
 
@@ -438,6 +607,32 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
                 else
                 {
                     pairModel.evaluatePair(pA, *parcels_[j]);
+                }
+            }
+        }
+    }
+
+    // Real parcels against the halo copies from other processors
+    if (haloStart_.size() == nParcels + 1)
+    {
+        for (label i = 0; i < nParcels; ++i)
+        {
+            const point& x = positions_[i];
+            parcelType& pA = *parcels_[i];
+
+            for (label s = haloStart_[i]; s < haloStart_[i + 1]; ++s)
+            {
+                const label h = haloNeighbours_[s];
+                if (magSqr(haloPositions_[h] - x) <= rangeSqr)
+                {
+                    if (jkrPtr)
+                    {
+                        jkrPtr->evaluatePair(pA, halo_[h], x, haloPositions_[h]);
+                    }
+                    else
+                    {
+                        pairModel.evaluatePair(pA, halo_[h]);
+                    }
                 }
             }
         }
@@ -611,12 +806,15 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     using namespace contactCoeffs;
     const dictionary& coeffs = this->coeffDict();
 
-    if (Pstream::parRun())
+    for (const polyPatch& patch : owner.mesh().boundaryMesh())
     {
-        FatalErrorInFunction
-            << typeName << " runs serial only: parcels across processor "
-            << "boundaries are not exchanged. Use pairCollision for a "
-            << "decomposed run." << exit(FatalError);
+        if (isA<cyclicPolyPatch>(patch))
+        {
+            FatalErrorInFunction
+                << typeName << " does not support cyclic (periodic) patches"
+                << " such as " << patch.name() << ": use pairCollision"
+                << exit(FatalError);
+        }
     }
 
     maxInteractionDistance_ =
@@ -718,9 +916,24 @@ void Foam::BinnedCollision<CloudType>::collide()
 {
     const bool sameParcels = gatherParcels();
 
-    if (!valid_ || !sameParcels || needsRebuild())
+    bool rebuild = !valid_ || !sameParcels || needsRebuild();
+    if (Pstream::parRun())
+    {
+        reduce(rebuild, orOp<bool>());
+    }
+
+    if (rebuild)
     {
         buildLists();
+    }
+
+    if (Pstream::parRun())
+    {
+        exchangeHalo();
+        if (rebuild)
+        {
+            buildHaloLists();
+        }
     }
 
     pairInteraction();

@@ -41,8 +41,21 @@ Description
     - Sub-cycling: as pairCollision, the largest count the pair and wall
       models ask for.
 
-    Serial only: a decomposed run stops with a FatalError (halo parcels
-    across processor boundaries are not exchanged yet).
+    - Parallel: at each build every processor's mesh bounds are gathered
+      and each parcel within maxInteractionDistance + skin of another
+      processor's bounds is listed for it; each sub-step those parcels are
+      sent as halo copies (the parcel with its collision records, as
+      pairCollision refers them) and every processor evaluates its real
+      parcels against the halo copies. Both sides of a pair across the
+      boundary thus compute the same force (the pair models are exactly
+      antisymmetric) and keep their own records. The rebuild decision is
+      reduced over the processors. Wall faces are not referred across
+      processors: a particle meets the wall faces of its own processor,
+      which covers walls cut by a processor boundary where they are flat
+      (the nearest point of a flat wall lies under the particle's own
+      cell); a sharp wall edge or corner across a processor boundary is
+      not seen. Cyclic (periodic) patches are not supported and stop the
+      run with a FatalError.
 
 Usage
     In constant/kinematicCloudProperties:
@@ -82,6 +95,7 @@ SourceFiles
 #include "WallSiteData.H"
 #include "DynamicList.H"
 #include "boundBox.H"
+#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -147,6 +161,22 @@ class BinnedCollision
         labelList wallPointLabels_;
         pointField buildWallPoints_;
 
+        //- Parallel: mesh bounds of every processor at the last build
+        List<boundBox> procBounds_;
+
+        //- Parallel: the parcels each processor receives as halo copies
+        //  (those within maxInteractionDistance + skin of its bounds at
+        //  the last build)
+        List<DynamicList<label>> sendLists_;
+
+        //- Parallel: the halo copies of this sub-step and their positions
+        PtrList<parcelType> halo_;
+        DynamicList<point> haloPositions_;
+
+        //- Parallel: pairs of real parcels and halo copies, compressed rows
+        DynamicList<label> haloStart_;
+        DynamicList<label> haloNeighbours_;
+
         //- Parcel ordering of the last build still valid
         bool valid_;
 
@@ -169,7 +199,16 @@ class BinnedCollision
         //- Build the bins and the pair and wall lists
         void buildLists();
 
-        //- Evaluate the listed pairs
+        //- Parallel: choose the parcels to send at a build
+        void buildSendLists();
+
+        //- Parallel: exchange the halo copies of this sub-step
+        void exchangeHalo();
+
+        //- Parallel: list the real-halo pairs at a build
+        void buildHaloLists();
+
+        //- Evaluate the listed pairs (real-real, then real-halo)
         void pairInteraction();
 
         //- Evaluate the wall sites of every parcel with candidate faces
