@@ -200,12 +200,24 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
 
 
 template<class CloudType>
-bool Foam::BinnedCollision<CloudType>::needsRebuild() const
+void Foam::BinnedCollision<CloudType>::staleLists
+(
+    bool& pairs,
+    bool& walls
+) const
 {
     scalar maxDispSqr = 0;
+    scalar maxWallBuildDispSqr = 0;
     forAll(positions_, i)
     {
-        maxDispSqr = max(maxDispSqr, magSqr(positions_[i] - buildPositions_[i]));
+        maxDispSqr =
+            max(maxDispSqr, magSqr(positions_[i] - buildPositions_[i]));
+        maxWallBuildDispSqr =
+            max
+            (
+                maxWallBuildDispSqr,
+                magSqr(positions_[i] - wallBuildPositions_[i])
+            );
     }
 
     scalar maxWallDispSqr = 0;
@@ -220,12 +232,20 @@ bool Foam::BinnedCollision<CloudType>::needsRebuild() const
             );
     }
 
-    return sqrt(maxDispSqr) + sqrt(maxWallDispSqr) > 0.5*skin_;
+    // Pairs: two parcels each within skin/2 of their build positions are
+    // still listed if in range. Walls: parcel plus wall motion, so a
+    // moving (vibrating) wall renews only the wall lists
+    pairs = sqrt(maxDispSqr) > 0.5*skin_;
+    walls = sqrt(maxWallBuildDispSqr) + sqrt(maxWallDispSqr) > 0.5*skin_;
 }
 
 
 template<class CloudType>
-void Foam::BinnedCollision<CloudType>::buildLists()
+void Foam::BinnedCollision<CloudType>::buildLists
+(
+    const bool pairs,
+    const bool walls
+)
 {
     using binnedCollisionDetail::binGrid;
 
@@ -236,7 +256,14 @@ void Foam::BinnedCollision<CloudType>::buildLists()
     const scalar listRange = maxInteractionDistance_ + skin_;
     const scalar listRangeSqr = sqr(listRange);
 
-    buildPositions_ = positions_;
+    if (pairs)
+    {
+        buildPositions_ = positions_;
+    }
+    if (walls)
+    {
+        wallBuildPositions_ = positions_;
+    }
 
     // Bins over the mesh and the parcels
     boundBox bb(mesh.points(), false);
@@ -253,7 +280,12 @@ void Foam::BinnedCollision<CloudType>::buildLists()
     {
         const point& x = positions_[i];
         parcelBin[i] =
-            grid.bin(grid.index(x.x(), 0), grid.index(x.y(), 1), grid.index(x.z(), 2));
+            grid.bin
+            (
+                grid.index(x.x(), 0),
+                grid.index(x.y(), 1),
+                grid.index(x.z(), 2)
+            );
         ++binStart[parcelBin[i] + 1];
     }
     for (label b = 0; b < nBins; ++b)
@@ -270,159 +302,177 @@ void Foam::BinnedCollision<CloudType>::buildLists()
     }
 
     // Half neighbour list: j > i within the list range
-    pairStart_.setSize(nParcels + 1);
-    pairNeighbours_.clear();
-    forAll(positions_, i)
+    if (pairs)
     {
-        pairStart_[i] = pairNeighbours_.size();
-        const point& x = positions_[i];
-        const label bi = grid.index(x.x(), 0);
-        const label bj = grid.index(x.y(), 1);
-        const label bk = grid.index(x.z(), 2);
-
-        for (label k = max(bk - 1, 0); k <= min(bk + 1, grid.n[2] - 1); ++k)
+        pairStart_.setSize(nParcels + 1);
+        pairNeighbours_.clear();
+        forAll(positions_, i)
         {
-            for (label j = max(bj - 1, 0); j <= min(bj + 1, grid.n[1] - 1); ++j)
+            pairStart_[i] = pairNeighbours_.size();
+            const point& x = positions_[i];
+            const label bi = grid.index(x.x(), 0);
+            const label bj = grid.index(x.y(), 1);
+            const label bk = grid.index(x.z(), 2);
+
+            for (label k = max(bk - 1, 0); k <= min(bk + 1, grid.n[2] - 1); ++k)
             {
                 for
                 (
-                    label ii = max(bi - 1, 0);
-                    ii <= min(bi + 1, grid.n[0] - 1);
-                    ++ii
+                    label j = max(bj - 1, 0);
+                    j <= min(bj + 1, grid.n[1] - 1);
+                    ++j
                 )
                 {
-                    const label b = grid.bin(ii, j, k);
-                    for (label s = binStart[b]; s < binStart[b + 1]; ++s)
+                    for
+                    (
+                        label ii = max(bi - 1, 0);
+                        ii <= min(bi + 1, grid.n[0] - 1);
+                        ++ii
+                    )
                     {
-                        const label other = binParcels[s];
-                        if
-                        (
-                            other > i
-                         && magSqr(positions_[other] - x) < listRangeSqr
-                        )
+                        const label b = grid.bin(ii, j, k);
+                        for (label s = binStart[b]; s < binStart[b + 1]; ++s)
                         {
-                            pairNeighbours_.append(other);
+                            const label other = binParcels[s];
+                            if
+                            (
+                                other > i
+                             && magSqr(positions_[other] - x) < listRangeSqr
+                            )
+                            {
+                                pairNeighbours_.append(other);
+                            }
                         }
+                    }
+                }
+            }
+
+            // Ascending order: the parcels are visited in memory order
+            SubList<label> row
+            (
+                pairNeighbours_,
+                pairNeighbours_.size() - pairStart_[i],
+                pairStart_[i]
+            );
+            std::sort(row.begin(), row.end());
+        }
+        pairStart_[nParcels] = pairNeighbours_.size();
+    }
+
+    if (walls)
+    {
+        // Wall faces as pairCollision takes them
+        wallFaces_.clear();
+        for (const polyPatch& patch : mesh.boundaryMesh())
+        {
+            if (isA<wallPolyPatch>(patch))
+            {
+                const scalarField areaFraction(patch.areaFraction());
+                forAll(areaFraction, facei)
+                {
+                    if (areaFraction[facei] > 0.5)
+                    {
+                        wallFaces_.append(facei + patch.start());
                     }
                 }
             }
         }
 
-        // Ascending order: the parcels are visited in memory order
-        SubList<label> row
-        (
-            pairNeighbours_,
-            pairNeighbours_.size() - pairStart_[i],
-            pairStart_[i]
-        );
-        std::sort(row.begin(), row.end());
-    }
-    pairStart_[nParcels] = pairNeighbours_.size();
-
-    // Wall faces as pairCollision takes them
-    wallFaces_.clear();
-    for (const polyPatch& patch : mesh.boundaryMesh())
-    {
-        if (isA<wallPolyPatch>(patch))
         {
-            const scalarField areaFraction(patch.areaFraction());
-            forAll(areaFraction, facei)
+            labelHashSet wallPoints;
+            for (const label facei : wallFaces_)
             {
-                if (areaFraction[facei] > 0.5)
-                {
-                    wallFaces_.append(facei + patch.start());
-                }
+                wallPoints.insert(mesh.faces()[facei]);
             }
+            wallPointLabels_ = wallPoints.sortedToc();
+            buildWallPoints_ = pointField(mesh.points(), wallPointLabels_);
         }
-    }
 
-    {
-        labelHashSet wallPoints;
+        // Candidate wall faces of each parcel: within its effective radius plus
+        // the skin at the build
+        scalarList reach(nParcels);
+        scalar reachMax = 0;
+        forAll(parcels_, i)
+        {
+            reach[i] = wallModel_->pREff(*parcels_[i]) + skin_;
+            reachMax = max(reachMax, reach[i]);
+        }
+
+        DynamicList<labelPair> candidates;
         for (const label facei : wallFaces_)
         {
-            wallPoints.insert(mesh.faces()[facei]);
-        }
-        wallPointLabels_ = wallPoints.sortedToc();
-        buildWallPoints_ = pointField(mesh.points(), wallPointLabels_);
-    }
+            const face& f = mesh.faces()[facei];
+            boundBox fbb(mesh.points(), f, false);
+            const point lo = fbb.min() - vector::uniform(reachMax);
+            const point hi = fbb.max() + vector::uniform(reachMax);
 
-    // Candidate wall faces of each parcel: within its effective radius plus
-    // the skin at the build
-    scalarList reach(nParcels);
-    scalar reachMax = 0;
-    forAll(parcels_, i)
-    {
-        reach[i] = wallModel_->pREff(*parcels_[i]) + skin_;
-        reachMax = max(reachMax, reach[i]);
-    }
-
-    DynamicList<labelPair> candidates;
-    for (const label facei : wallFaces_)
-    {
-        const face& f = mesh.faces()[facei];
-        boundBox fbb(mesh.points(), f, false);
-        const point lo = fbb.min() - vector::uniform(reachMax);
-        const point hi = fbb.max() + vector::uniform(reachMax);
-
-        for (label k = grid.index(lo.z(), 2); k <= grid.index(hi.z(), 2); ++k)
-        {
-            for (label j = grid.index(lo.y(), 1); j <= grid.index(hi.y(), 1); ++j)
+            const label k1 = grid.index(hi.z(), 2);
+            for (label k = grid.index(lo.z(), 2); k <= k1; ++k)
             {
-                for
-                (
-                    label ii = grid.index(lo.x(), 0);
-                    ii <= grid.index(hi.x(), 0);
-                    ++ii
-                )
+                const label j1 = grid.index(hi.y(), 1);
+                for (label j = grid.index(lo.y(), 1); j <= j1; ++j)
                 {
-                    const label b = grid.bin(ii, j, k);
-                    for (label s = binStart[b]; s < binStart[b + 1]; ++s)
+                    for
+                    (
+                        label ii = grid.index(lo.x(), 0);
+                        ii <= grid.index(hi.x(), 0);
+                        ++ii
+                    )
                     {
-                        const label i = binParcels[s];
-                        const pointHit nearest =
-                            f.nearestPoint(positions_[i], mesh.points());
-                        if (nearest.distance() < reach[i])
+                        const label b = grid.bin(ii, j, k);
+                        for (label s = binStart[b]; s < binStart[b + 1]; ++s)
                         {
-                            candidates.append(labelPair(i, facei));
+                            const label i = binParcels[s];
+                            const pointHit nearest =
+                                f.nearestPoint(positions_[i], mesh.points());
+                            if (nearest.distance() < reach[i])
+                            {
+                                candidates.append(labelPair(i, facei));
+                            }
                         }
                     }
                 }
             }
         }
-    }
 
-    wallStart_.setSize(nParcels + 1);
-    wallStart_ = 0;
-    for (const labelPair& c : candidates)
-    {
-        ++wallStart_[c.first() + 1];
-    }
-    for (label i = 0; i < nParcels; ++i)
-    {
-        wallStart_[i + 1] += wallStart_[i];
-    }
-    wallNeighbours_.setSize(candidates.size());
-    {
-        labelList cursor(SubList<label>(wallStart_, nParcels));
-        // The faces were visited in ascending order, so each row is sorted
+        wallStart_.setSize(nParcels + 1);
+        wallStart_ = 0;
         for (const labelPair& c : candidates)
         {
-            wallNeighbours_[cursor[c.first()]++] = c.second();
+            ++wallStart_[c.first() + 1];
         }
+        for (label i = 0; i < nParcels; ++i)
+        {
+            wallStart_[i + 1] += wallStart_[i];
+        }
+        wallNeighbours_.setSize(candidates.size());
+        {
+            labelList cursor(SubList<label>(wallStart_, nParcels));
+            // The faces were visited in ascending order, so each row is sorted
+            for (const labelPair& c : candidates)
+            {
+                wallNeighbours_[cursor[c.first()]++] = c.second();
+            }
+        }
+
     }
 
-    if (Pstream::parRun())
+    if (pairs && Pstream::parRun())
     {
         buildSendLists();
     }
 
     valid_ = true;
-    ++nBuilds_;
+    if (pairs)
+    {
+        ++nBuilds_;
+    }
 
     if (debug)
     {
-        Info<< "    " << typeName << ": list build " << nBuilds_
-            << " at sub-step " << nSteps_ << ": " << nParcels << " parcels, "
+        Info<< "    " << typeName << ": " << (pairs ? "" : "wall ")
+            << "list build " << nBuilds_ << " at sub-step " << nSteps_
+            << ": " << nParcels << " parcels, "
             << pairNeighbours_.size() << " listed pairs, "
             << wallNeighbours_.size() << " parcel-wall face candidates, "
             << nBins << " bins" << endl;
@@ -627,7 +677,10 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
                 {
                     if (jkrPtr)
                     {
-                        jkrPtr->evaluatePair(pA, halo_[h], x, haloPositions_[h]);
+                        jkrPtr->evaluatePair
+                        (
+                            pA, halo_[h], x, haloPositions_[h]
+                        );
                     }
                     else
                     {
@@ -916,15 +969,23 @@ void Foam::BinnedCollision<CloudType>::collide()
 {
     const bool sameParcels = gatherParcels();
 
-    bool rebuild = !valid_ || !sameParcels || needsRebuild();
+    bool rebuild = true;
+    bool rebuildWalls = true;
+    if (valid_ && sameParcels)
+    {
+        staleLists(rebuild, rebuildWalls);
+    }
     if (Pstream::parRun())
     {
+        // Pair lists together (the halo copies follow them); wall lists
+        // are local
         reduce(rebuild, orOp<bool>());
     }
+    rebuildWalls = rebuildWalls || rebuild;
 
-    if (rebuild)
+    if (rebuildWalls)
     {
-        buildLists();
+        buildLists(rebuild, rebuildWalls);
     }
 
     if (Pstream::parRun())

@@ -26,9 +26,11 @@ Description
     - Verlet lists: a half neighbour list (pairs i < j within
       maxInteractionDistance + skin) and a list of the wall faces within
       maxInteractionDistance/2 + skin of each parcel, both in compressed
-      rows (contiguous arrays). They are rebuilt only when the largest
-      parcel displacement since the last build plus the largest wall-point
-      displacement exceeds skin/2, or when parcels were added or removed.
+      rows (contiguous arrays). The pair list is rebuilt only when a
+      parcel has moved more than skin/2 since its build, the wall list when
+      a parcel's displacement plus the largest wall-point displacement
+      exceeds skin/2 (a vibrating wall renews only the wall list), both
+      when parcels were added or removed.
       Between rebuilds a listed pair is passed to the pair model when its
       centres are within maxInteractionDistance.
     - Walls: faces of wall patches (area fraction above 0.5, as
@@ -145,8 +147,9 @@ class BinnedCollision
         DynamicList<label> origIds_;
         DynamicList<point> positions_;
 
-        //- Positions at the last build
+        //- Positions at the last build of the pair and of the wall lists
         DynamicList<point> buildPositions_;
+        DynamicList<point> wallBuildPositions_;
 
         //- Half neighbour list in compressed rows
         DynamicList<label> pairStart_;
@@ -193,11 +196,13 @@ class BinnedCollision
         //- Gather parcel pointers and positions; false if the set changed
         bool gatherParcels();
 
-        //- Whether some parcel or wall point moved more than skin/2
-        bool needsRebuild() const;
+        //- Whether the pair lists (a parcel moved more than skin/2) and
+        //  the wall lists (parcel plus wall-point motion above skin/2) are
+        //  out of date
+        void staleLists(bool& pairs, bool& walls) const;
 
-        //- Build the bins and the pair and wall lists
-        void buildLists();
+        //- Build the bins and the pair and/or the wall lists
+        void buildLists(const bool pairs, const bool walls);
 
         //- Parallel: choose the parcels to send at a build
         void buildSendLists();
