@@ -23,6 +23,14 @@ Method
     ("settled", more steps) shows the rate with list rebuilds included as
     the bed settles.
 
+    Coupled: ultrasonicDPMFoam on tests/cases/contactGuard turned into the
+    same box and mesh (static mesh, gas at rest in a closed box with a top
+    outlet, two-way coupled cloud, fluid step 5e-6 s as the paper), the bed
+    injected at the lattice positions at rest. The DEM step is the
+    solver's: its guard line gives the collision sub-cycles of each fluid
+    step, particle-steps = particles x sum of sub-cycles; the loop time
+    subtracts a one-fluid-step run as above.
+
 Usage
     python tests/benchmarks/contact_engine.py [--repeats 3]
 Writes tests/benchmarks/results/contact_engine.csv and contact_engine.md.
@@ -44,7 +52,8 @@ ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 
-from fbald.foam import foam_command  # noqa: E402
+from fbald.foam import foam_command, run_app  # noqa: E402
+from fbald.packing import lattice_bed, write_positions  # noqa: E402
 from contact_tools import bed_case, set_collision_model, set_end_time  # noqa: E402
 
 BOX = (3e-3, 4e-4, 20e-3)
@@ -61,6 +70,64 @@ RUNS = [
     ("binnedCollision", "same steps", 20000, 60),
     ("binnedCollision", "settled", 20000, 800),
 ]
+# coupled: (engine, particles, fluid steps)
+COUPLED = [
+    ("pairCollision", 5000, 8),
+    ("binnedCollision", 5000, 60),
+    ("pairCollision", 20000, 3),
+    ("binnedCollision", 20000, 20),
+]
+FLUID_DT = 5e-6
+
+
+def coupled_case(dest: Path, n: int) -> Path:
+    shutil.copytree(ROOT / "tests" / "cases" / "contactGuard", dest)
+    bm = dest / "system" / "blockMeshDict"
+    text = bm.read_text()
+    old = ("(0 0 0) (0.4 0 0) (0.4 0.2 0) (0 0.2 0)\n"
+           "    (0 0 0.2) (0.4 0 0.2) (0.4 0.2 0.2) (0 0.2 0.2)")
+    assert old in text and "(4 2 2) simpleGrading" in text
+    lx, ly, lz = (v / 1e-3 for v in BOX)
+    text = text.replace(old, f"(0 0 0) ({lx:g} 0 0) ({lx:g} {ly:g} 0) (0 {ly:g} 0)\n"
+                        f"    (0 0 {lz:g}) ({lx:g} 0 {lz:g}) ({lx:g} {ly:g} {lz:g})"
+                        f" (0 {ly:g} {lz:g})")
+    text = text.replace("(4 2 2) simpleGrading", "({} {} {}) simpleGrading".format(*CELLS))
+    bm.write_text(text)
+    dm = dest / "constant" / "dynamicMeshDict"
+    text = dm.read_text()
+    text = re.sub(r"dynamicFvMesh\s+\w+;", "dynamicFvMesh   staticFvMesh;", text)
+    dm.write_text(text)
+    kc = dest / "constant" / "kinematicCloudProperties"
+    text = kc.read_text()
+    text, k = re.subn(r"coupled\s+false;", "coupled         true;", text)
+    assert k == 1
+    kc.write_text(text)
+    write_positions(dest / "constant" / "kinematicCloudPositions",
+                    lattice_bed(n, 40e-6, BOX, 0.001, 1))
+    run_app("blockMesh", dest)
+    return dest
+
+
+def coupled_run(case: Path, steps: int) -> tuple[float, float, int]:
+    """ultrasonicDPMFoam for `steps` fluid steps: wall time, peak RSS (MiB),
+    total collision sub-cycles."""
+    cp = case / "system" / "caseParameters"
+    cp.write_text(re.sub(r"^endTime\s+[^;]*;", f"endTime {steps * FLUID_DT!r};",
+                         cp.read_text(), flags=re.M))
+    for t in case.glob("[0-9]*"):
+        if t.name != "0":
+            shutil.rmtree(t)
+    t0 = time.perf_counter()
+    proc = foam_command("/usr/bin/time -v ultrasonicDPMFoam > log.run 2> log.time",
+                        cwd=case)
+    wall = time.perf_counter() - t0
+    log = (case / "log.run").read_text()
+    if proc.returncode != 0 or "\nEnd" not in log:
+        raise RuntimeError(f"ultrasonicDPMFoam failed in {case}:\n{log[-2000:]}")
+    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)",
+                    (case / "log.time").read_text())
+    subcycles = sum(int(m) for m in re.findall(r"\((\d+) sub-cycles\)", log))
+    return wall, int(rss.group(1)) / 1024, subcycles
 
 
 def timed_run(case: Path, steps: int) -> tuple[float, float, int]:
@@ -86,6 +153,7 @@ def timed_run(case: Path, steps: int) -> tuple[float, float, int]:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--no-coupled", dest="coupled", action="store_false")
     ap.add_argument("--scale", type=float, default=1.0,
                     help="multiply every step count (a quick look: 0.1)")
     args = ap.parse_args(argv)
@@ -115,9 +183,34 @@ def main(argv=None) -> int:
                              loops=[round(v, 3) for v in loops], median_s=med,
                              rate=n * (steps - 1) / med, peak_MiB=max(rss),
                              builds=builds))
+    if args.coupled:
+        with tempfile.TemporaryDirectory() as tmp:
+            cases = {}
+            for engine, n, steps in COUPLED:
+                steps = max(2, int(steps * args.scale))
+                if n not in cases:
+                    cases[n] = coupled_case(Path(tmp) / f"coupled_{n}", n)
+                case = cases[n]
+                set_collision_model(case, engine)
+                loops, rss = [], []
+                for _ in range(args.repeats):
+                    full, mem, sub_full = coupled_run(case, steps)
+                    startup, _, sub_one = coupled_run(case, 1)
+                    loops.append(full - startup)
+                    rss.append(mem)
+                    print(f"coupled {engine:15s} n={n:6d} fluid steps={steps:4d}:"
+                          f" run {full:.2f} s, start-up {startup:.2f} s,"
+                          f" {sub_full} sub-cycles, peak {mem:.0f} MiB", flush=True)
+                med = statistics.median(loops)
+                rows.append(dict(engine=engine, label="coupled", particles=n,
+                                 steps=sub_full - sub_one,
+                                 loops=[round(v, 3) for v in loops], median_s=med,
+                                 rate=n * (sub_full - sub_one) / med,
+                                 peak_MiB=max(rss), builds=0))
     for r in rows:
         stock = next(s for s in rows if s["engine"] == "pairCollision"
-                     and s["particles"] == r["particles"])
+                     and s["particles"] == r["particles"]
+                     and (s["label"] == "coupled") == (r["label"] == "coupled"))
         r["speedup"] = r["rate"] / stock["rate"]
         r["vs_liggghts"] = r["rate"] / LIGGGHTS[r["particles"]]
     out = HERE / "results"
@@ -132,13 +225,13 @@ def main(argv=None) -> int:
                         " ".join(map(str, r["loops"])), f"{r['median_s']:.4f}",
                         f"{r['rate']:.4g}", f"{r['peak_MiB']:.0f}", r["builds"],
                         f"{r['speedup']:.2f}", f"{r['vs_liggghts']:.3f}"])
-    md = ["| engine | run | particles | steps | median loop (s) | particle-steps/s |"
+    md = ["| engine | run | particles | DEM steps | median loop (s) | particle-steps/s |"
           " peak RSS (MiB) | list builds | x pairCollision | / LIGGGHTS |",
           "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         md.append(f"| {r['engine']} | {r['label']} | {r['particles']} | {r['steps']} |"
                   f" {r['median_s']:.3f} | {r['rate']:.3g} | {r['peak_MiB']:.0f} |"
-                  f" {r['builds'] if r['engine'] == 'binnedCollision' else '-'} |"
+                  f" {r['builds'] if r['engine'] == 'binnedCollision' and r['label'] != 'coupled' else '-'} |"
                   f" {r['speedup']:.1f} | {r['vs_liggghts']:.3f} |")
     md.append("")
     md.append("LIGGGHTS 3.8 (issue 5, Hertz-Mindlin + rolling, one core): "

@@ -60,9 +60,20 @@ Foam::scalar Foam::JKRContactLaw::contactRadius
 
     const scalar c = 2.0*sqrt(pi*gamma/Estar);
 
+    return contactRadiusCohesive(delta, Rstar, c, cbrt(c*Rstar));
+}
+
+
+Foam::scalar Foam::JKRContactLaw::contactRadiusCohesive
+(
+    scalar delta,
+    scalar Rstar,
+    scalar c,
+    scalar u
+)
+{
     // Start right of the minimum of the convex g(x) = x^4/R* - c x - delta,
     // at x0 = ((c R*)^(4/3) + R* max(delta, 0))^(1/4) >= (c R*)^(1/3)
-    const scalar u = cbrt(c*Rstar);
     const scalar u2 = u*u;
     scalar x = sqrt(sqrt(u2*u2 + Rstar*max(delta, scalar(0))));
 

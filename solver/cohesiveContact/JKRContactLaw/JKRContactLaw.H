@@ -89,6 +89,16 @@ public:
             scalar gamma
         );
 
+        //- The same for gamma > 0 with c = 2 sqrt(pi gamma/E*) and
+        //  u = (c R*)^(1/3) given (a model caches them per R*)
+        static scalar contactRadiusCohesive
+        (
+            scalar delta,
+            scalar Rstar,
+            scalar c,
+            scalar u
+        );
+
         //- Normal force of eq 11 (positive: repulsive) at contact radius a
         static scalar normalForce
         (

@@ -32,7 +32,7 @@ void Foam::PairHertzMindlinJKR<CloudType>::findMinMaxProperties
 
 
 template<class CloudType>
-Foam::scalar Foam::PairHertzMindlinJKR<CloudType>::separationOverlap
+void Foam::PairHertzMindlinJKR<CloudType>::cacheRstar
 (
     const scalar Rstar
 ) const
@@ -42,8 +42,18 @@ Foam::scalar Foam::PairHertzMindlinJKR<CloudType>::separationOverlap
         sepRstar_ = Rstar;
         sepOverlap_ =
             JKRContactLaw::separationOverlap(Rstar, Estar_, gamma_);
+        cbrtcR_ = cbrt(c_*Rstar);
     }
+}
 
+
+template<class CloudType>
+Foam::scalar Foam::PairHertzMindlinJKR<CloudType>::separationOverlap
+(
+    const scalar Rstar
+) const
+{
+    cacheRstar(Rstar);
     return sepOverlap_;
 }
 
@@ -69,8 +79,10 @@ Foam::PairHertzMindlinJKR<CloudType>::PairHertzMindlinJKR
     gamma_(0),
     collisionResolutionSteps_(1),
     rayleighFraction_(0.2),
+    c_(0),
     sepRstar_(-1),
-    sepOverlap_(0)
+    sepOverlap_(0),
+    cbrtcR_(0)
 {
     using namespace contactCoeffs;
     const dictionary& coeffs = this->coeffDict();
@@ -92,6 +104,7 @@ Foam::PairHertzMindlinJKR<CloudType>::PairHertzMindlinJKR
     Estar_ = JKRContactLaw::Estar(E_, nu_, E_, nu_);
     Gstar_ = JKRContactLaw::Gstar(E_, nu_, E_, nu_);
     beta_ = JKRContactLaw::beta(e_);
+    c_ = 2.0*sqrt(constant::mathematical::pi*gamma_/Estar_);
 
     Info<< "    " << typeName << ": E* = " << Estar_ << " Pa, G* = " << Gstar_
         << " Pa, beta = " << beta_ << ", surfaceEnergy gamma = " << gamma_
@@ -223,8 +236,16 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
     const scalar mStar = pA.mass()*pB.mass()/(pA.mass() + pB.mass());
     const scalar deltaT = this->owner().mesh().time().deltaTValue();
 
-    const scalar a =
-        JKRContactLaw::contactRadius(delta, Rstar, Estar_, gamma_);
+    scalar a = 0;
+    if (gamma_ > 0)
+    {
+        cacheRstar(Rstar);
+        a = JKRContactLaw::contactRadiusCohesive(delta, Rstar, c_, cbrtcR_);
+    }
+    else
+    {
+        a = JKRContactLaw::contactRadius(delta, Rstar, Estar_, gamma_);
+    }
     const scalar FJKR =
         JKRContactLaw::normalForce(a, Rstar, Estar_, gamma_);
 

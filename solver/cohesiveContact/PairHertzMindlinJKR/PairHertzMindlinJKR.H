@@ -127,10 +127,15 @@ class PairHertzMindlinJKR
         //- Largest collision sub-step as a fraction of the Rayleigh time
         scalar rayleighFraction_;
 
-        //- Last R* asked and its JKR separation overlap (a monodisperse
-        //  bed asks for one R* only, so the cbrt is taken once)
+        //- c = 2 sqrt(pi gamma/E*) of the contact-radius equation
+        scalar c_;
+
+        //- Last R* asked, its JKR separation overlap and (c R*)^(1/3) (a
+        //  monodisperse bed asks for one R* only, so the roots are taken
+        //  once)
         mutable scalar sepRstar_;
         mutable scalar sepOverlap_;
+        mutable scalar cbrtcR_;
 
 
     // Private Member Functions
@@ -142,6 +147,9 @@ class PairHertzMindlinJKR
             scalar& rhoMax,
             scalar& UMagMax
         ) const;
+
+        //- Cache the R*-dependent constants for R*
+        void cacheRstar(const scalar Rstar) const;
 
         //- JKR separation overlap (<= 0) of a pair of reduced radius R*
         scalar separationOverlap(const scalar Rstar) const;
