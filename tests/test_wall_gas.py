@@ -56,6 +56,24 @@ def test_wall_kinematics_follow_the_analytic_motion(run):
     assert np.max(np.abs(u_wall - u_step)) / vmax < 1e-6
 
 
+def test_dem_hook_gives_the_wall_at_a_sub_step_time(run):
+    """wallMotion (the DEM hook): the mesh's wall faces plus its offset are
+    the wall at mid-step t - dt/2, and its velocity is the one there,
+    although the mesh holds the wall at t (half a step, up to pi/10 of a
+    period, away)."""
+    case, par, _ = run
+    A, f, t0 = par["amplitude"], par["frequency"], par["t0"]
+    m = postproc(case, "wallMotion", "ultrasonicWallMonitor.dat")
+    t, x_wall, x_dem, v_dem = m[:, 0], m[:, 2], m[:, 6], m[:, 7]
+    dt = 1 / (f * par["stepsPerPeriod"])
+    tm = t - dt / 2
+    vmax = 2 * np.pi * f * A
+    assert np.max(np.abs(x_dem - s_exact(tm, A, f, t0))) / A < 1e-6
+    assert np.max(np.abs(v_dem - v_exact(tm, A, f, t0))) / vmax < 1e-6
+    # the mesh alone is half a step off: the hook is not a no-op
+    assert np.max(np.abs(x_wall - s_exact(tm, A, f, t0))) / A > 0.1
+
+
 def test_written_mesh_points_are_moved_rigidly(run):
     """At every written time the vibrating wall's points sit at x = s(t)."""
     case, par, _ = run

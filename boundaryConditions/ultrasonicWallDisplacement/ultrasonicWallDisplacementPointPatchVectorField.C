@@ -153,7 +153,8 @@ ultrasonicWallDisplacementPointPatchVectorField
     rampCycles_(0),
     maxCellFraction_(0.5),
     minStepsPerPeriod_(10),
-    warnedDeltaT_(-1)
+    warnedDeltaT_(-1),
+    meshTime_(0)
 {}
 
 
@@ -173,14 +174,14 @@ ultrasonicWallDisplacementPointPatchVectorField
     rampCycles_(0),
     maxCellFraction_(0.5),
     minStepsPerPeriod_(10),
-    warnedDeltaT_(-1)
+    warnedDeltaT_(-1),
+    meshTime_(this->internalField().mesh()().time().value())
 {
     readEntries(dict);
     checkAmplitude(dict);
 
     // The motion is analytic: the value is that of the current time
-    const scalar t = this->internalField().mesh()().time().value();
-    Field<vector>::operator=(displacementVector(t));
+    Field<vector>::operator=(displacementVector(meshTime_));
 }
 
 
@@ -201,7 +202,8 @@ ultrasonicWallDisplacementPointPatchVectorField
     rampCycles_(ptf.rampCycles_),
     maxCellFraction_(ptf.maxCellFraction_),
     minStepsPerPeriod_(ptf.minStepsPerPeriod_),
-    warnedDeltaT_(ptf.warnedDeltaT_)
+    warnedDeltaT_(ptf.warnedDeltaT_),
+    meshTime_(ptf.meshTime_)
 {}
 
 
@@ -220,7 +222,8 @@ ultrasonicWallDisplacementPointPatchVectorField
     rampCycles_(ptf.rampCycles_),
     maxCellFraction_(ptf.maxCellFraction_),
     minStepsPerPeriod_(ptf.minStepsPerPeriod_),
-    warnedDeltaT_(ptf.warnedDeltaT_)
+    warnedDeltaT_(ptf.warnedDeltaT_),
+    meshTime_(ptf.meshTime_)
 {}
 
 
@@ -308,6 +311,31 @@ Foam::ultrasonicWallDisplacementPointPatchVectorField::find
 }
 
 
+bool Foam::ultrasonicWallDisplacementPointPatchVectorField::wallMotion
+(
+    const polyMesh& mesh,
+    const label patchi,
+    const scalar t,
+    vector& offset,
+    vector& velocity,
+    const word& fieldName
+)
+{
+    const ultrasonicWallDisplacementPointPatchVectorField* wallPtr =
+        find(mesh, patchi, fieldName);
+
+    if (!wallPtr)
+    {
+        return false;
+    }
+
+    offset = wallPtr->offsetVector(t);
+    velocity = wallPtr->velocityVector(t);
+
+    return true;
+}
+
+
 void Foam::ultrasonicWallDisplacementPointPatchVectorField::updateCoeffs()
 {
     if (this->updated())
@@ -335,7 +363,8 @@ void Foam::ultrasonicWallDisplacementPointPatchVectorField::updateCoeffs()
             << " s." << endl;
     }
 
-    Field<vector>::operator=(displacementVector(runTime.value()));
+    meshTime_ = runTime.value();
+    Field<vector>::operator=(displacementVector(meshTime_));
 
     fixedValuePointPatchField<vector>::updateCoeffs();
 }

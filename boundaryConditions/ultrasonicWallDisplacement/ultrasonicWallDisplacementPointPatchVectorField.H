@@ -28,7 +28,12 @@ Description
 
     The analytic displacement and velocity at any time are public, so that
     a DEM wall model can ask where the wall is, and how fast it moves, at a
-    collision sub-step time between two fluid steps.
+    collision sub-step time between two fluid steps. The static wallMotion()
+    is that question in one call for a wall-model site on any patch: the
+    offset from the face position the mesh has now (the displacement it was
+    last moved with, at meshTime()) to the wall at time t, and the wall's
+    velocity at t; it answers false on patches that do not vibrate, and on a
+    static mesh (no pointDisplacement field).
 
     Two guards:
     - the amplitude may not exceed maxCellFraction times the thinnest
@@ -107,6 +112,9 @@ class ultrasonicWallDisplacementPointPatchVectorField
 
         //- Time step last warned about (warn once per time-step value)
         mutable scalar warnedDeltaT_;
+
+        //- Time whose displacement the patch values (and so the mesh) hold
+        scalar meshTime_;
 
 
     // Private Member Functions
@@ -210,6 +218,17 @@ public:
                 return velocity(t)*direction_;
             }
 
+            //- Time whose displacement s(meshTime) d the patch values hold:
+            //  the wall position of the mesh's faces after the motion solve
+            scalar meshTime() const { return meshTime_; }
+
+            //- Offset from the mesh's wall faces to the wall at time t,
+            //  (s(t) - s(meshTime)) d
+            vector offsetVector(const scalar t) const
+            {
+                return (displacement(t) - displacement(meshTime_))*direction_;
+            }
+
             //- Thinnest wall-adjacent cell (volume over face area) [m]
             scalar wallCellThickness() const;
 
@@ -220,6 +239,22 @@ public:
             (
                 const polyMesh& mesh,
                 const label patchi,
+                const word& fieldName = "pointDisplacement"
+            );
+
+
+            //- The vibrating wall of patch patchi at time t, for a DEM wall
+            //  site on that patch: offset from the site's mesh position to
+            //  the wall at t, and the wall velocity at t. Returns false,
+            //  leaving both untouched, where the patch does not vibrate
+            //  (another condition, or a static mesh).
+            static bool wallMotion
+            (
+                const polyMesh& mesh,
+                const label patchi,
+                const scalar t,
+                vector& offset,
+                vector& velocity,
                 const word& fieldName = "pointDisplacement"
             );
 

@@ -32,6 +32,8 @@ void Foam::functionObjects::ultrasonicWallMonitor::writeFileHeader(Ostream& os)
     writeTabbed(os, "v_bc");
     writeTabbed(os, "U_wall");
     writeTabbed(os, "swept");
+    writeTabbed(os, "x_dem");
+    writeTabbed(os, "v_dem");
     os  << endl;
 }
 
@@ -121,13 +123,26 @@ bool Foam::functionObjects::ultrasonicWallMonitor::execute()
         swept = -gSum(mesh_.phi().boundaryField()[patchi_]);
     }
 
+    // The wall as a DEM wall model sees it in mid-step, through the hook
+    // ultrasonicWallDisplacementPointPatchVectorField::wallMotion
+    const scalar tMid = t - 0.5*time_.deltaTValue();
+    vector offset(Zero);
+    vector Uw(Zero);
+    ultrasonicWallDisplacementPointPatchVectorField::wallMotion
+    (
+        mesh_, patchi_, tMid, offset, Uw, fieldName_
+    );
+    const scalar xDEM = xWall + (offset & d);
+    const scalar vDEM = Uw & d;
+
     if (Pstream::master())
     {
         OFstream& os = file();
         writeCurrentTime(os);
         os  << setprecision(15)
             << tab << sField << tab << xWall << tab << bc.velocity(t)
-            << tab << UWall << tab << swept << endl;
+            << tab << UWall << tab << swept
+            << tab << xDEM << tab << vDEM << endl;
     }
 
     return true;

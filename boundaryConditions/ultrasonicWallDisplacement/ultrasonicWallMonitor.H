@@ -19,7 +19,12 @@ Description
     - U_wall: the area-weighted mean gas velocity on the patch along the
       direction (movingWallVelocity: the mesh's swept flux over the step);
     - swept: the volume per second the patch sweeps into the fluid, from
-      the mesh motion flux (zero on a static mesh).
+      the mesh motion flux (zero on a static mesh);
+    - x_dem, v_dem: the wall position and velocity along the direction at
+      mid-step, t - dt/2, as a DEM wall model gets them from
+      ultrasonicWallDisplacementPointPatchVectorField::wallMotion (x_wall
+      plus the offset): what a collision sub-step between two fluid steps
+      should see.
 
     Output: postProcessing/<name>/<startTime>/ultrasonicWallMonitor.dat
 
