@@ -21,9 +21,16 @@ Method
     one-step run of the same case (start-up: reading the parcels, building
     the interaction lists); 3 repeats of each, median.
 
+    With --engine binnedCollision the same comparison runs in the
+    project's contact engine, where the candidate search no longer hides
+    the cost of the contact law; with more steps (e.g. 2000 / 500) the bed
+    is further into settling, with more contacts per particle.
+
 Usage
     python tests/benchmarks/contact_speed.py [--steps5k N] [--steps20k N]
-Writes tests/benchmarks/results/contact_speed.csv and contact_speed.md.
+        [--engine pairCollision|binnedCollision]
+Writes tests/benchmarks/results/contact_speed.csv and contact_speed.md
+(contact_speed_binnedCollision.* with --engine binnedCollision).
 """
 from __future__ import annotations
 
@@ -45,7 +52,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from fbald.foam import foam_command, run_app  # noqa: E402
 from fbald.packing import lattice_bed  # noqa: E402
-from contact_tools import write_case, D  # noqa: E402
+from contact_tools import write_case, D, set_collision_model  # noqa: E402
 
 BOX = (3e-3, 4e-4, 6e-3)
 CELLS = (30, 4, 60)
@@ -69,7 +76,8 @@ STOCK_WALL = """
 """
 
 
-def make_case(dest: Path, n: int, model: str) -> Path:
+def make_case(dest: Path, n: int, model: str,
+              engine: str = "pairCollision") -> Path:
     shutil.copytree(ROOT / "tests" / "cases" / "contactPair", dest)
     lx, ly, lz = (v / 1e-4 for v in BOX)
     bm = dest / "system" / "blockMeshDict"
@@ -97,6 +105,7 @@ def make_case(dest: Path, n: int, model: str) -> Path:
                [dict(position=p, U=u) for p, u in zip(xyz, U)],
                print_every=10**9)
     run_app("blockMesh", dest)
+    set_collision_model(dest, engine)
     return dest
 
 
@@ -120,6 +129,8 @@ def main(argv=None) -> int:
     ap.add_argument("--steps5k", type=int, default=400)
     ap.add_argument("--steps20k", type=int, default=100)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--engine", default="pairCollision",
+                    choices=["pairCollision", "binnedCollision"])
     args = ap.parse_args(argv)
     sizes = {5000: args.steps5k, 20000: args.steps20k}
     rows = []
@@ -127,7 +138,8 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         for n, steps in sizes.items():
             for model in MODELS:
-                case = make_case(Path(tmp) / f"{model}_{n}", n, model)
+                case = make_case(Path(tmp) / f"{model}_{n}", n, model,
+                                 args.engine)
                 loop = []
                 for _ in range(args.repeats):
                     full = timed_run(case, steps)
@@ -142,7 +154,9 @@ def main(argv=None) -> int:
                                  particle_steps_per_s=n * (steps - 1) / med))
     out = HERE / "results"
     out.mkdir(exist_ok=True)
-    with open(out / "contact_speed.csv", "w", newline="") as f:
+    stem = ("contact_speed" if args.engine == "pairCollision"
+            else f"contact_speed_{args.engine}")
+    with open(out / f"{stem}.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["model", "particles", "steps", "subcycles", "repeats_loop_s",
                     "median_loop_s", "particle_steps_per_s", "cost_ratio_JKR_over_stock"])
@@ -160,7 +174,8 @@ def main(argv=None) -> int:
         md.append(f"| {r['model']} | {r['particles']} | {r['steps']} |"
                   f" {r['median_s']:.3f} | {r['particle_steps_per_s']:.3g} |"
                   f" {r['ratio']:.2f} |")
-    (out / "contact_speed.md").write_text("\n".join(md) + "\n")
+    md.append(f"\nEngine: {args.engine}.")
+    (out / f"{stem}.md").write_text("\n".join(md) + "\n")
     print("\n".join(md))
     print(f"total benchmark time {time.perf_counter() - t_start:.0f} s")
     return 0
