@@ -88,7 +88,11 @@ def test_stock_models_same_as_pair_collision(tmp_path):
     assert df < 1e-6 * fmax
 
 
-@pytest.mark.parametrize("entry, value", [("skin", -1e-6), ("binSize", 3e-5)])
+@pytest.mark.parametrize("entry, value", [
+    ("skin", -1e-6),                    # negative skin
+    ("binSize", 3e-5),                  # below the particle diameter 4e-5
+    ("maxInteractionDistance", 3.9e-5),  # below the particle diameter
+])
 def test_bad_input_names_the_entry(tmp_path, entry, value):
     case = bed_case(tmp_path / "bad", 10, BOX, CELLS,
                     dict(deltaT=DT, endTime=DT, pairModel="pairHertzMindlinJKR"))
