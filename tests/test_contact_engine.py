@@ -211,3 +211,39 @@ def test_decomposed_run_keeps_every_contact(tmp_path, pair, wall):
     assert dx < 1e-9 * D
     assert df < 1e-6 * fmax
     np.testing.assert_allclose(f_par, f_ser, rtol=0, atol=1e-9 * fmax)
+
+
+# ------------------------------------------------------- vibrating wall
+def test_vibrating_wall_at_sub_step_time(tmp_path):
+    """The vibrating-wall rebound of test_wall_particles (moving mesh,
+    ultrasonicDPMFoam): with analyticWallMotion (the default) binnedCollision
+    puts the wall where ultrasonicWallDisplacement has it at each collision
+    sub-step, at that instant's velocity, and the rebound speed follows the
+    ODE of a particle struck by the analytic wall (test_wall_particles.
+    contact_ode, independent of the C++) within 1e-3, closer than
+    pairCollision, whose wall sits at the fluid step's mesh position and
+    moves at the step's mean velocity. With analyticWallMotion no it is
+    pairCollision's result exactly."""
+    from test_wall_particles import contact_ode
+    from wall_cases import parameters, prepare, read_points, written_times
+
+    out = {}
+    for tag, engine, extra in [("stock", "pairCollision", {}),
+                               ("analytic", "binnedCollision", {}),
+                               ("mesh", "binnedCollision",
+                                {"analyticWallMotion": "no"})]:
+        case = prepare(tmp_path / tag / "case", name="wallParticleRebound")
+        if engine == "binnedCollision":
+            set_collision_model(case, engine, **extra)
+        run_app("ultrasonicDPMFoam", case)
+        end = written_times(case)[-1]
+        out[tag] = read_points(case / end / "lagrangian" / "kinematicCloud" / "U")
+        par = parameters(case)
+    u_ref = contact_ode(par, moving=True)
+    err = {k: v[0, 0] / u_ref - 1 for k, v in out.items()}
+    print(f"rebound speed vs the analytic-wall ODE {u_ref:.6f} m/s:"
+          f" pairCollision {err['stock']:+.2e}, binnedCollision analytic"
+          f" {err['analytic']:+.2e}, at the mesh position {err['mesh']:+.2e}")
+    np.testing.assert_array_equal(out["mesh"], out["stock"])
+    assert abs(err["analytic"]) < 1e-3
+    assert abs(err["analytic"]) < abs(err["stock"])

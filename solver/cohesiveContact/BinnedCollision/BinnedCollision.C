@@ -10,6 +10,7 @@
 #include "cyclicPolyPatch.H"
 #include "PstreamBuffers.H"
 #include "vectorTensorTransform.H"
+#include "ultrasonicWallDisplacementPointPatchVectorField.H"
 #include "volFields.H"
 #include "contactCoeffs.H"
 
@@ -200,6 +201,35 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
 
 
 template<class CloudType>
+void Foam::BinnedCollision<CloudType>::updateWallMotion()
+{
+    const polyMesh& mesh = this->owner().mesh();
+    const label nPatches = mesh.boundaryMesh().size();
+    const scalar t = mesh.time().value();
+
+    patchVibrating_.setSize(nPatches, false);
+    patchOffset_.setSize(nPatches, Zero);
+    patchVelocity_.setSize(nPatches, Zero);
+    buildPatchOffset_.setSize(nPatches, Zero);
+
+    for (label patchi = 0; patchi < nPatches; ++patchi)
+    {
+        vector offset(Zero);
+        vector velocity(Zero);
+        patchVibrating_[patchi] =
+            analyticWallMotion_
+         && isA<wallPolyPatch>(mesh.boundaryMesh()[patchi])
+         && ultrasonicWallDisplacementPointPatchVectorField::wallMotion
+            (
+                mesh, patchi, t, offset, velocity
+            );
+        patchOffset_[patchi] = offset;
+        patchVelocity_[patchi] = velocity;
+    }
+}
+
+
+template<class CloudType>
 void Foam::BinnedCollision<CloudType>::staleLists
 (
     bool& pairs,
@@ -235,6 +265,17 @@ void Foam::BinnedCollision<CloudType>::staleLists
     // Pairs: two parcels each within skin/2 of their build positions are
     // still listed if in range. Walls: parcel plus wall motion, so a
     // moving (vibrating) wall renews only the wall lists
+    // The analytic offsets of vibrating walls move them as well
+    forAll(patchOffset_, patchi)
+    {
+        maxWallDispSqr =
+            max
+            (
+                maxWallDispSqr,
+                magSqr(patchOffset_[patchi] - buildPatchOffset_[patchi])
+            );
+    }
+
     pairs = sqrt(maxDispSqr) > 0.5*skin_;
     walls = sqrt(maxWallBuildDispSqr) + sqrt(maxWallDispSqr) > 0.5*skin_;
 }
@@ -263,6 +304,7 @@ void Foam::BinnedCollision<CloudType>::buildLists
     if (walls)
     {
         wallBuildPositions_ = positions_;
+        buildPatchOffset_ = patchOffset_;
     }
 
     // Bins over the mesh and the parcels
@@ -361,6 +403,8 @@ void Foam::BinnedCollision<CloudType>::buildLists
 
     if (walls)
     {
+        const labelList& patchID = mesh.boundaryMesh().patchID();
+
         // Wall faces as pairCollision takes them
         wallFaces_.clear();
         for (const polyPatch& patch : mesh.boundaryMesh())
@@ -402,9 +446,11 @@ void Foam::BinnedCollision<CloudType>::buildLists
         for (const label facei : wallFaces_)
         {
             const face& f = mesh.faces()[facei];
+            const vector& offset =
+                patchOffset_[patchID[facei - mesh.nInternalFaces()]];
             boundBox fbb(mesh.points(), f, false);
-            const point lo = fbb.min() - vector::uniform(reachMax);
-            const point hi = fbb.max() + vector::uniform(reachMax);
+            const point lo = fbb.min() + offset - vector::uniform(reachMax);
+            const point hi = fbb.max() + offset + vector::uniform(reachMax);
 
             const label k1 = grid.index(hi.z(), 2);
             for (label k = grid.index(lo.z(), 2); k <= k1; ++k)
@@ -424,7 +470,11 @@ void Foam::BinnedCollision<CloudType>::buildLists
                         {
                             const label i = binParcels[s];
                             const pointHit nearest =
-                                f.nearestPoint(positions_[i], mesh.points());
+                                f.nearestPoint
+                                (
+                                    positions_[i] - offset,
+                                    mesh.points()
+                                );
                             if (nearest.distance() < reach[i])
                             {
                                 candidates.append(labelPair(i, facei));
@@ -740,26 +790,32 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
         for (label s = wallStart_[i]; s < wallStart_[i + 1]; ++s)
         {
             const label facei = wallNeighbours_[s];
-            const pointHit nearest = faces[facei].nearestPoint(pos, points);
+            const label patchi = patchID[facei - mesh.nInternalFaces()];
+
+            // A vibrating wall sits at its offset from the mesh faces
+            const vector& offset = patchOffset_[patchi];
+            const pointHit nearest =
+                faces[facei].nearestPoint(pos - offset, points);
 
             if (nearest.distance() >= r)
             {
                 continue;
             }
 
-            const point& nearPt = nearest.rawPoint();
+            const point nearPt(nearest.rawPoint() + offset);
             const vector normal(normalised(faceAreas[facei]));
             const vector pW(normalised(nearPt - pos));
             const scalar alignment = normal & pW;
 
-            const label patchi = patchID[facei - mesh.nInternalFaces()];
             const label patchFacei =
                 facei - mesh.boundaryMesh()[patchi].start();
 
             const WallSiteData<vector> data
             (
                 patchi,
-                U.boundaryField()[patchi][patchFacei]
+                patchVibrating_[patchi]
+              ? patchVelocity_[patchi]
+              : U.boundaryField()[patchi][patchFacei]
             );
 
             if (alignment > cosPhiMinFlatWall)
@@ -852,6 +908,14 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     skin_(0),
     binSize_(0),
     UName_(this->coeffDict().template lookupOrDefault<word>("U", word("U"))),
+    analyticWallMotion_
+    (
+        this->coeffDict().template lookupOrDefault<bool>
+        (
+            "analyticWallMotion",
+            true
+        )
+    ),
     valid_(false),
     nSteps_(0),
     nBuilds_(0)
@@ -917,6 +981,7 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     skin_(cm.skin_),
     binSize_(cm.binSize_),
     UName_(cm.UName_),
+    analyticWallMotion_(cm.analyticWallMotion_),
     valid_(false),
     nSteps_(0),
     nBuilds_(0)
@@ -968,6 +1033,8 @@ template<class CloudType>
 void Foam::BinnedCollision<CloudType>::collide()
 {
     const bool sameParcels = gatherParcels();
+
+    updateWallMotion();
 
     bool rebuild = true;
     bool rebuildWalls = true;

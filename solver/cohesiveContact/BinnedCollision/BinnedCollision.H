@@ -36,7 +36,14 @@ Description
     - Walls: faces of wall patches (area fraction above 0.5, as
       pairCollision), nearest points sorted into flat and sharp sites with
       pairCollision's rules, wall data from the boundary value of the field
-      named by entry U (the project's Uwall), read each sub-step.
+      named by entry U (the project's Uwall), read each sub-step. On a
+      moving mesh, a patch whose pointDisplacement is
+      ultrasonicWallDisplacement is placed where the analytic motion puts
+      it at the sub-step time (its faces shifted by the offset from the
+      position the mesh last moved them to) and moves at the analytic
+      velocity of that time (ultrasonicWallDisplacement::wallMotion);
+      analyticWallMotion no turns this off (mesh faces and U as
+      pairCollision). The wall lists count that offset as wall motion.
     - Contact history stays in the parcels' collision records (tangential
       springs, JKR contact state), so it survives rebuilds and restarts;
       records not touched in a sub-step expire as with pairCollision.
@@ -75,6 +82,8 @@ Usage
             binSize     4.6e-5; // optional, >= maxInteractionDistance + skin
                                 // (the default)
             U           Uwall;  // optional, field of the wall data
+            analyticWallMotion yes; // optional (default yes): vibrating
+                                // walls at the sub-step time
 
             pairModel   pairHertzMindlinJKR;
             pairHertzMindlinJKRCoeffs { ... }
@@ -142,6 +151,18 @@ class BinnedCollision
         //- Name of the field whose wall values are the wall data
         word UName_;
 
+        //- Vibrating walls at their analytic position and velocity at the
+        //  sub-step time (ultrasonicWallDisplacement patches of a moving
+        //  mesh)
+        bool analyticWallMotion_;
+
+        //- Per patch: vibrating, offset of the wall from its mesh faces
+        //  and wall velocity at this sub-step; offsets at the wall build
+        boolList patchVibrating_;
+        List<vector> patchOffset_;
+        List<vector> patchVelocity_;
+        List<vector> buildPatchOffset_;
+
         //- The parcels, their origIds and positions this sub-step
         DynamicList<parcelType*> parcels_;
         DynamicList<label> origIds_;
@@ -192,6 +213,9 @@ class BinnedCollision
 
         //- Check the particle sizes against the interaction distance
         void checkSizes() const;
+
+        //- Offsets and velocities of the vibrating walls at this time
+        void updateWallMotion();
 
         //- Gather parcel pointers and positions; false if the set changed
         bool gatherParcels();
