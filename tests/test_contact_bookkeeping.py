@@ -298,11 +298,14 @@ def parcels_at(case, t):
     return out
 
 
-def test_tensile_contact_survives_processor_crossing(case_copy):
+@pytest.mark.parametrize("engine", ["pairCollision", "binnedCollision"])
+def test_tensile_contact_survives_processor_crossing(case_copy, engine):
     """Serial start to 1e-5 s (the driver adds parcels on one rank only),
     decomposePar at that time (two ranks split at x = 0.4 mm), then the
     pair drifts across the processor boundary under mpirun -np 2."""
     case = channel(case_copy("contactPair"), write_every=1000, decompose=True)
+    if engine == "binnedCollision":
+        set_collision_model(case, engine, skin=2e-7)
     run_driver(case, {**PARAMS, "endTime": 1e-5}, orbiting_pair(),
                print_every=PRINT)
     run_app("decomposePar", case, "-latestTime")
