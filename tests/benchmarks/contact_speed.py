@@ -52,7 +52,8 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from fbald.foam import foam_command, run_app  # noqa: E402
 from fbald.packing import lattice_bed  # noqa: E402
-from contact_tools import write_case, D, set_collision_model  # noqa: E402
+from contact_tools import (write_case, D, set_collision_model,  # noqa: E402
+                           STOCK_WALL_COEFFS as STOCK_WALL)
 
 BOX = (3e-3, 4e-4, 6e-3)
 CELLS = (30, 4, 60)
@@ -61,19 +62,6 @@ MODELS = {
     "JKR": ("pairHertzMindlinJKR", "wallHertzMindlin"),
     "stock": ("pairSpringSliderDashpot", "wallSpringSliderDashpot"),
 }
-STOCK_WALL = """
-        wallSpringSliderDashpotCoeffs
-        {
-            useEquivalentSize   no;
-            collisionResolutionSteps 50;
-            youngsModulus       $wallE;
-            poissonsRatio       $wallNu;
-            alpha               0.12;
-            b                   1.5;
-            mu                  $wallMu;
-            cohesionEnergyDensity 0;
-        }
-"""
 
 
 def make_case(dest: Path, n: int, model: str,
