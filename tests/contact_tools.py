@@ -256,3 +256,13 @@ def set_end_time(case: Path, end_time: float):
     text = re.sub(r"^endTime\s+[^;]*;", f"endTime {end_time!r};", cp.read_text(),
                   flags=re.M)
     cp.write_text(text)
+
+
+def set_control(case, **entries):
+    """Set existing top-level controlDict entries (each must occur once)."""
+    cd = case / "system" / "controlDict"
+    text = cd.read_text()
+    for k, v in entries.items():
+        text, n = re.subn(rf"^{k}\s+\S+;", f"{k} {v};", text, flags=re.M)
+        assert n == 1, k
+    cd.write_text(text)

@@ -27,7 +27,7 @@ import numpy as np
 import pytest
 
 from fbald.foam import foam_command
-from contact_tools import (set_collision_model, D, R, MASS, GAMMA, estar, jkr_a_sep, jkr_delta,
+from contact_tools import (set_control, set_collision_model, D, R, MASS, GAMMA, estar, jkr_a_sep, jkr_delta,
                            jkr_force_of_overlap, overlap_of, parse_rows,
                            run_app, run_driver, write_case)
 
@@ -58,15 +58,6 @@ def channel(case, write_every=100000000, decompose=False):
             "numberOfSubdomains 2;\nmethod simple;\n"
             "coeffs { n (2 1 1); delta 0.001; }\n")
     return case
-
-
-def set_control(case, **entries):
-    cd = case / "system" / "controlDict"
-    text = cd.read_text()
-    for k, v in entries.items():
-        text, n = re.subn(rf"^{k}\s+\S+;", f"{k} {v};", text, flags=re.M)
-        assert n == 1, k
-    cd.write_text(text)
 
 
 def orbiting_pair(delta0=1e-11, frac_eq=0.15, centre=(250e-6, 100e-6, 75e-6)):

@@ -22,7 +22,7 @@ import re
 import numpy as np
 import pytest
 
-from contact_tools import (D, bed_case, parse_rows, set_collision_model,
+from contact_tools import (set_control, D, bed_case, parse_rows, set_collision_model,
                            set_end_time, write_case)
 from fbald.foam import FoamError, run_app
 
@@ -107,15 +107,6 @@ def test_bad_input_names_the_entry(tmp_path, entry, value):
 
 
 # ------------------------------------------------------------ decomposed run
-def set_control(case, **entries):
-    cd = case / "system" / "controlDict"
-    text = cd.read_text()
-    for k, v in entries.items():
-        text, n = re.subn(rf"^{k}\s+\S+;", f"{k} {v};", text, flags=re.M)
-        assert n == 1, k
-    cd.write_text(text)
-
-
 def field_rows(tdir, name):
     """Rows of an ascii lagrangian field of the cloud, as strings."""
     text = (tdir / "lagrangian" / "kinematicCloud" / name).read_text()

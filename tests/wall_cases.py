@@ -10,6 +10,7 @@ import numpy as np
 from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
 from fbald.foam import ROOT, run_app
+from fbald.post.readers import times as written_times  # noqa: F401 (re-exported)
 
 CASES = ROOT / "tests" / "cases"
 FLOAT = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
@@ -54,19 +55,6 @@ def read_points(path: Path) -> np.ndarray:
     body = text[text.index("}") + 1:]  # after the FoamFile header
     vec = re.findall(rf"\(({FLOAT})\s+({FLOAT})\s+({FLOAT})\)", body)
     return np.array(vec, dtype=float)
-
-
-def written_times(case: Path) -> list[str]:
-    """Time folders written by the run, 0 excluded, in order."""
-    out = []
-    for p in case.iterdir():
-        try:
-            t = float(p.name)
-        except ValueError:
-            continue
-        if p.is_dir() and t > 0:
-            out.append(p.name)
-    return sorted(out, key=float)
 
 
 def check_mesh(case: Path, time: str) -> dict:
