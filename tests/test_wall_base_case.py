@@ -45,16 +45,15 @@ STILL = dict(SMALL_BED, nParticles=200, amplitude=0, deltaT=5e-6,
 
 @pytest.fixture(scope="module")
 def still(tmp_path_factory):
-    """The same bed on a static mesh and on a moving mesh with A = 0: as the
-    template sets it, and without the flux projection (correctPhi no)."""
+    """The same bed on a static mesh and on a moving mesh with A = 0, as the
+    template sets them (correctPhi no: no flux projection after the mesh
+    update; particleTracking frozenMesh)."""
     root = tmp_path_factory.mktemp("still")
     static = bed_case(root / "static", **STILL)
     moving = bed_case(root / "moving", **STILL, meshMotion=DYNAMIC)
-    noproj = bed_case(root / "noProjection", **STILL, meshMotion=DYNAMIC)
-    set_pimple(noproj, "correctPhi no;")
-    for case in (static, moving, noproj):
+    for case in (static, moving):
         solve(case)
-    return static, moving, noproj
+    return static, moving
 
 
 def differences(a, b):
@@ -73,7 +72,7 @@ def differences(a, b):
 
 
 def test_zero_amplitude_moving_mesh_stays_put(still):
-    _, moving, _ = still
+    _, moving = still
     end = written_times(moving)[-1]
     p0 = read_points(moving / "constant" / "polyMesh" / "points")
     p1 = read_points(moving / end / "polyMesh" / "points")
@@ -81,33 +80,21 @@ def test_zero_amplitude_moving_mesh_stays_put(still):
     assert np.abs(p1 - p0).max() == 0.0
 
 
-def test_no_vibration_reproduces_static_without_flux_projection(still):
-    """A = 0 on the moving mesh, correctPhi off: the static run, except that
-    the loose first pressure corrector (relTol) turns round-off in the
-    moving-mesh geometry into a 1e-3 blip at the second step, which decays."""
-    static, _, noproj = still
-    ddp, dx, du = differences(static, noproj)
-    print(f"correctPhi no: dp max rel {ddp.max():.2e}, after 10 steps"
-          f" {ddp[10:].max():.2e}; positions {dx:.2e} m; U rel {du:.2e}")
+def test_no_vibration_reproduces_static(still):
+    """A = 0 on the moving mesh: the static run, except that the loose first
+    pressure corrector (relTol) turns round-off in the moving-mesh geometry
+    into a 1e-3 blip at the second step, which decays. (With upstream's
+    correctPhi on, the start flux is projected and the pressure drop
+    differed up to ~90x in the first steps.)"""
+    static, moving = still
+    ddp, dx, du = differences(static, moving)
+    print(f"dp max rel {ddp.max():.2e}, after 10 steps {ddp[10:].max():.2e};"
+          f" positions {dx:.2e} m; U rel {du:.2e}")
     assert ddp[0] < 1e-9
     assert ddp.max() < 1e-2
     assert ddp[10:].max() < 2e-4
     assert dx < 1e-9            # 1/40000 of a particle diameter
     assert du < 1e-4
-
-
-@pytest.mark.xfail(strict=True, reason=(
-    "the template's PIMPLE dictionary leaves correctPhi on (the default on a"
-    " dynamic mesh): each moving-mesh step projects phi = Sf.Ucf before the"
-    " momentum predictor, which the static run does not; the start flux is"
-    " not conservative, so the first steps' pressure drop differs up to ~90x"
-    " and the particle velocities by ~20 % at the end"))
-def test_no_vibration_reproduces_static_as_templated(still):
-    static, moving, _ = still
-    ddp, dx, du = differences(static, moving)
-    print(f"template: dp max rel {ddp.max():.2e}; positions {dx:.2e} m;"
-          f" U rel {du:.2e}")
-    assert ddp.max() < 1e-2 and dx < 1e-9 and du < 1e-4
 
 
 # ------------------------------------------------------------ smoke variants

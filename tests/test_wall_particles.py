@@ -71,3 +71,52 @@ def test_struck_particle_leaves_at_one_plus_e_wall_speed(rebound):
     assert abs(err_1pe) < 0.02
     assert abs(err_ode) < 0.02
     assert np.all(np.abs(U[0, 1:]) < 1e-6 * vw)
+
+
+# ------------------------------------------------ a free particle, mesh moving
+
+UPSTREAM_DRIFT = pytest.mark.xfail(strict=True, reason=(
+    "upstream's moving-tet tracking (particleTracking movingMesh) lets the"
+    " force-free particle drift with the mesh: 2.99 um in x after 2.25"
+    " periods, 0.15 A, where frozenMesh keeps it to round-off"))
+
+
+@pytest.fixture(scope="module",
+                params=["frozenMesh", pytest.param("movingMesh", marks=UPSTREAM_DRIFT)])
+def free_particle(request, tmp_path_factory):
+    """A particle at rest in the middle of the wall's first cell, no forces,
+    out of the wall's reach (surface 30 um off the resting wall, A = 20 um),
+    while the mesh vibrates at 20 kHz for 2.25 periods (40 steps a period:
+    the stock contact law takes no sub-cycles, and the DEM guard holds the
+    step to 0.3 Rayleigh time): it ends with the
+    wall at +A, the mesh deformed the most. Both particleTracking modes."""
+    f, periods = 20e3, 2.25
+    case = prepare(tmp_path_factory.mktemp("free") / "case", name="wallParticleRebound",
+                   frequency=f, t0=0, deltaT=1 / (40 * f), endTime=periods / f)
+    (case / "constant" / "kinematicCloudPositions").write_text(
+        "FoamFile { version 2.0; format ascii; class vectorField;"
+        " object kinematicCloudPositions; }\n((5e-5 1e-4 1e-4))\n")
+    cd = case / "system" / "controlDict"
+    cd.write_text(cd.read_text().replace(
+        "adjustTimeStep  no;", f"adjustTimeStep  no;\nparticleTracking {request.param};"))
+    log = run_app("ultrasonicDPMFoam", case)
+    end = f"{periods / f:g}"
+    return case, end, log
+
+
+def test_free_particle_keeps_its_position_as_the_mesh_moves(free_particle):
+    """No force acts, so the particle stays where it was injected. The mesh
+    points around it move by up to A (the points under its barycentric
+    coordinates), so a tracking that lost the global position over a mesh
+    update would leave it displaced by a part of A."""
+    case, end, log = free_particle
+    pts0 = read_points(case / "constant" / "polyMesh" / "points")
+    pts1 = read_points(case / end / "polyMesh" / "points")
+    moved = np.abs(pts1 - pts0).max()
+    X = read_points(case / end / "lagrangian" / "kinematicCloud" / "positions")
+    U = read_points(case / end / "lagrangian" / "kinematicCloud" / "U")
+    print(f"mesh points moved {moved:.3e} m; particle at {X[0]}, U {U[0]}")
+    assert moved > 15e-6                      # the wall is near +A = 20 um
+    assert X.shape == (1, 3)
+    assert np.abs(X[0] - [5e-5, 1e-4, 1e-4]).max() < 1e-12
+    assert np.abs(U[0]).max() == 0.0

@@ -61,6 +61,7 @@ int main(int argc, char *argv[])
     #include "createDynamicFvMesh.H"
     #include "createDyMControls.H"
     #include "createWallVelocity.H"
+    #include "createParticleTracking.H"
     #include "createFields.H"
     #include "createUcf.H"
     #include "initContinuityErrs.H"
@@ -77,11 +78,28 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        // Particle positions are kept as global coordinates over the mesh
-        // update, so that moving the mesh does not move the particles
-        kinematicCloud.storeGlobalPositions();
+        continuousPhaseTransport.correct();
+        muc = rhoc*continuousPhaseTransport.nu();
+
+        #include "ultrasonicWallVelocity.H"
+
+        #include "demTimeStepGuard.H"
+
+        // Frozen-mesh tracking: the DEM sub-cycles before the mesh moves
+        DynamicList<point> cloudPositions;
+        if (frozenMeshTracking)
+        {
+            #include "evolveCloudOnFrozenMesh.H"
+        }
+        else
+        {
+            // Global positions for a topology change (autoMap)
+            kinematicCloud.storeGlobalPositions();
+        }
 
         mesh.update();
+
+        #include "relocateCloud.H"
 
         // Absolute gas flux from the face velocity mapped onto the new mesh
         phic = mesh.Sf() & Ucf;
@@ -98,15 +116,12 @@ int main(int argc, char *argv[])
             #include "meshCourantNo.H"
         }
 
-        continuousPhaseTransport.correct();
-        muc = rhoc*continuousPhaseTransport.nu();
-
-        #include "ultrasonicWallVelocity.H"
-
-        #include "demTimeStepGuard.H"
-
-        Info<< "Evolving " << kinematicCloud.name() << endl;
-        kinematicCloud.evolve();
+        // Upstream's order: the parcels tracked through the moving mesh
+        if (!frozenMeshTracking)
+        {
+            Info<< "Evolving " << kinematicCloud.name() << endl;
+            kinematicCloud.evolve();
+        }
 
         // Gas volume fraction from the particles' new positions
         alphac = max(1.0 - kinematicCloud.theta(), alphacMin);
@@ -144,7 +159,14 @@ int main(int argc, char *argv[])
             }
         }
 
-        runTime.write();
+        // The cloud's positions file is evaluated as its tracking was: on
+        // the mesh held still (a moving-mesh evaluation rebuilds the cell
+        // centre another way and is off by ~1 % of the step's point motion)
+        {
+            const bool wasMoving = mesh.moving(!frozenMeshTracking && mesh.moving());
+            runTime.write();
+            mesh.moving(wasMoving);
+        }
 
         runTime.printExecutionTime(Info);
     }
