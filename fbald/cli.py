@@ -55,8 +55,20 @@ def cmd_scene(args) -> int:
 def cmd_run(args) -> int:
     from .run import RunError, case_folders, run_case
 
+    if args.np < 1:
+        print(f"fbald run: -np {args.np}: the number of ranks must be at least 1",
+              file=sys.stderr)
+        return 2
+    if not args.slurm:
+        given = [f for f in ("partition", "time", "nodes", "account", "launcher")
+                 if getattr(args, f) is not None]
+        if given:
+            print(f"fbald run: --{given[0]} is a job option: it needs --slurm", file=sys.stderr)
+            return 2
     try:
         folders = case_folders(args.case)
+        if args.slurm:
+            return write_jobs(folders, args)
         for folder in folders:
             run_case(folder, nprocs=args.np, progress=not args.quiet)
     except RunError as err:
@@ -66,6 +78,26 @@ def cmd_run(args) -> int:
         print("fbald run: interrupted; the case wrote its current time: "
               "run it again to resume", file=sys.stderr)
         return 130
+    return 0
+
+
+def write_jobs(folders, args) -> int:
+    """fbald run --slurm: check every case's job first, then write them all."""
+    from .slurm import Job, SlurmError, check_case, write_job
+
+    job = Job(nprocs=args.np, time=args.time or Job.time, partition=args.partition,
+              nodes=args.nodes, account=args.account, launcher=args.launcher or Job.launcher)
+    try:
+        job.check()
+        for folder in folders:
+            check_case(folder, job)
+        for folder in folders:
+            script = write_job(folder, job)
+            print(f"fbald run: wrote {script} ({args.np} rank(s), {job.time}); "
+                  f"submit it with: sbatch {script}")
+    except SlurmError as err:
+        print(f"fbald run: {err}", file=sys.stderr)
+        return 2
     return 0
 
 
@@ -133,6 +165,16 @@ def main(argv=None) -> int:
     p.add_argument("case", nargs="+", help="case folders, or 'all'")
     p.add_argument("-np", type=int, default=1, help="MPI ranks (decomposePar + mpirun)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    job = p.add_argument_group("cluster (Slurm)", "with --slurm, write CASE/job.slurm and "
+                               "its decomposeParDict, and run nothing")
+    job.add_argument("--slurm", action="store_true", help="write a Slurm batch script")
+    job.add_argument("--time", help="time limit, HH:MM:SS or D-HH:MM:SS (default 24:00:00)")
+    job.add_argument("--partition", help="Slurm partition")
+    job.add_argument("--nodes", type=int, help="number of nodes (default: Slurm's choice)")
+    job.add_argument("--account", help="Slurm account to charge")
+    job.add_argument("--launcher", metavar="{srun,mpirun}",
+                     help="how the job starts the ranks (default srun; mpirun for an Open MPI "
+                          "not built against the cluster's Slurm)")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("monitor", help="show a case's monitors live while it runs")

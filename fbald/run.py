@@ -18,6 +18,7 @@ import sys
 import time
 from pathlib import Path
 
+from .decomposition import DecompositionError, write_decomposition
 from .foam import ROOT, FoamError, foam_env, run_app
 from .parameters import read_parameters
 
@@ -54,6 +55,11 @@ def time_dirs(folder: Path) -> list[float]:
         if p.is_dir():
             out.append(t)
     return sorted(out)
+
+
+def processor_count(case: Path) -> int:
+    """How many processor* folders (decomposePar's) the case holds."""
+    return sum(1 for p in case.glob("processor*") if p.is_dir() and p.name[9:].isdigit())
 
 
 def latest_time(case: Path, nprocs: int = 1) -> float:
@@ -152,15 +158,18 @@ def run_case(case: Path | str, nprocs: int = 1, progress: bool = True) -> Path:
         if not (case / "constant" / "kinematicCloudPositions").exists():
             run_app("fbald", case, "packing", ".", log="log.packing")
         if nprocs > 1:
-            if not (case / "processor0").is_dir():
-                from .parameters import edit_text
-                deco = case / "system" / "decomposeParDict"
-                deco.write_text(edit_text(deco.read_text(), {"numberOfSubdomains": nprocs},
-                                          "decomposeParDict")
-                                .replace("n           (1 1 2);", f"n           (1 1 {nprocs});"))
+            decomposed = processor_count(case)
+            if decomposed == 0:
+                write_decomposition(case, nprocs)
                 run_app("decomposePar", case, "-latestTime", "-force")
+            elif decomposed != nprocs:
+                raise RunError(f"{case} is decomposed for {decomposed} ranks, not {nprocs}: "
+                               f"run it with -np {decomposed}, or remove its processor* "
+                               f"folders (after reconstructPar) to decompose again")
     except FoamError as err:
         raise RunError(str(err)) from None
+    except DecompositionError as err:
+        raise RunError(f"{case}: {err}") from None
     t0 = latest_time(case, nprocs)
     if t0 >= t1 * (1 - 1e-9):
         if progress:

@@ -1,0 +1,177 @@
+"""The smoke bed on 2 MPI ranks (fbald run -np 2: decomposePar, mpirun,
+reconstructPar) against the same bed run serially.
+
+A parallel run is not bit-identical to a serial one (the linear solvers sum
+in another order, and the bed amplifies the difference), so the two are
+compared as two realizations of the same bed: time averages over the second
+half of the run, where the bed is suspended, must differ by less than K
+standard errors of their difference. The standard errors come from each
+run's own fluctuations (see the tests), not from a tolerance fitted to what
+the runs gave. Particle conservation is exact: every injected particle is
+on exactly one rank at every written time.
+"""
+import math
+import shutil
+
+import numpy as np
+import pytest
+
+from fbald import run as fbald_run
+from fbald.logs import cloud_history, fatal_errors, last_time
+from fbald.parameters import read_parameters, set_parameters
+from fbald.post import readers
+from fbald.post.contacts import coordination_numbers, contacts_from_records
+from test_base_case import G, R_N2, TEMPLATE, pressure_drop, run_case
+
+RANKS = 2
+# Two-sided bounds in standard errors of the difference of two independent
+# runs. Pressure drop: the standard errors come from 10 batch means (9
+# degrees of freedom), P(|t_9| > 4) = 3e-3. Coordination number: Poisson
+# counting errors of ~100 contacts, close to normal, P(|z| > 3) = 2.7e-3.
+K_DP = 4.0
+K_CN = 3.0
+BATCHES = 10
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    """The template's smoke bed, written every 0.5 ms, serial and on 2 ranks."""
+    root = tmp_path_factory.mktemp("parallel")
+    serial, parallel = root / "serial", root / "parallel"
+    shutil.copytree(TEMPLATE, serial)
+    set_parameters(serial, writeInterval=5e-4)
+    shutil.copytree(serial, parallel)
+    run_case(serial)
+    fbald_run.run_case(parallel, nprocs=RANKS, progress=False)
+    return serial, parallel
+
+
+def rank_clouds(case, t):
+    """The cloud of each processor folder at time t (the collision records
+    are there: reconstructPar does not carry them to the case folder)."""
+    return [readers.read_cloud(case / f"processor{k}", t) for k in range(RANKS)]
+
+
+def whole_cloud(case, t, parallel):
+    """(origProcId, origId) of every particle and its mean coordination number."""
+    clouds = rank_clouds(case, t) if parallel else [readers.read_cloud(case, t)]
+    proc = np.concatenate([c.particles.origProcId.to_numpy() for c in clouds])
+    ids = np.concatenate([c.particles.origId.to_numpy() for c in clouds])
+    records = [r for c in clouds for r in c.records]
+    cn = coordination_numbers(contacts_from_records(proc, ids, records), len(ids))
+    return proc, ids, cn.mean()
+
+
+def second_half(case, folder=None):
+    """The written times after half of the run (of ``folder``, default the case)."""
+    end = read_parameters(case)["endTime"]
+    return [t for t in readers.cloud_times(folder or case) if float(t) > 0.5 * end + 1e-12]
+
+
+def test_parallel_run_reaches_the_end(runs):
+    serial, parallel = runs
+    log = parallel / "log.ultrasonicDPMFoam"
+    assert fatal_errors(log) == []
+    assert "nProcs : 2" in log.read_text()
+    assert math.isclose(last_time(log), read_parameters(parallel)["endTime"], rel_tol=1e-9)
+    # the bed is split across x (each rank holds part of it), not along z
+    assert "(2 1 1)" in (parallel / "system" / "decomposeParDict").read_text()
+
+
+def test_particles_conserved_across_ranks(runs):
+    """At every written time each injected particle is on exactly one rank,
+    both ranks hold particles, and the log's counts balance at every step."""
+    _, parallel = runs
+    n = int(read_parameters(parallel)["nParticles"])
+    times = readers.cloud_times(parallel / "processor0")
+    assert len(times) == 20
+    for t in times:
+        per_rank = [len(c.particles) for c in rank_clouds(parallel, t)]
+        assert min(per_rank) > 0.25 * n, per_rank
+        proc, ids, _ = whole_cloud(parallel, t, parallel=True)
+        tags = set(zip(proc.tolist(), ids.tolist()))
+        assert len(proc) == n and len(tags) == n, f"t = {t}: {len(proc)} particles, {len(tags)} distinct"
+    hist = cloud_history(parallel / "log.ultrasonicDPMFoam")
+    assert len(hist) == 1000 and hist.added.iloc[-1] == n
+    assert ((hist.parcels + hist.escaped) == hist.added).all()
+
+
+def batch_standard_error(y, batches=BATCHES):
+    """Standard error of the mean of a correlated signal: the spread of the
+    means of consecutive batches (each longer than the fluctuations)."""
+    means = np.array([b.mean() for b in np.array_split(y, batches)])
+    return means.std(ddof=1) / math.sqrt(batches)
+
+
+def test_pressure_drop_agrees(runs):
+    """Mean inlet-outlet pressure drop over the second half: serial and
+    parallel differ by less than K_DP standard errors (batch means) of the
+    difference of two independent runs. Batches of 50 steps (0.5 ms): the
+    signal's autocorrelation is below 0.15 beyond a few steps."""
+    means, errors = [], []
+    for case in runs:
+        t, dp = pressure_drop(case)
+        end = read_parameters(case)["endTime"]
+        y = dp[t > 0.5 * end]
+        assert len(y) == 500
+        means.append(y.mean())
+        errors.append(batch_standard_error(y))
+    bound = K_DP * math.hypot(*errors)
+    # The check must resolve the bed: the bound is under a quarter of the
+    # bed's (weight - buoyancy)/area, so a parallel run that lost one rank's
+    # share of the bed (about half its weight) fails it.
+    p = read_parameters(runs[0])
+    rho_gas = p["pGas"] / (R_N2 * p["TGas"])
+    mass = p["nParticles"] * p["rhoParticle"] * math.pi / 6 * p["dParticle"] ** 3
+    bed = mass * G * (1 - rho_gas / p["rhoParticle"]) / (p["Lx"] * p["Ly"])
+    assert bound < 0.25 * bed, (bound, bed)
+    assert abs(means[1] - means[0]) < bound, (means, errors)
+
+
+def test_coordination_number_agrees(runs):
+    """Mean coordination number averaged over the written times of the
+    second half. With M contacts among N particles, mean CN = 2M/N; two
+    independent runs draw M as independent counts, so each time average
+    carries the counting error sqrt(var M) = sqrt(M) (Poisson), giving
+    SE = 2 sqrt(M)/N = sqrt(2 CN/N). It is not divided by the number of
+    times: the bed's contacts persist across the 0.5 ms between writes."""
+    serial, parallel = runs
+    n = int(read_parameters(serial)["nParticles"])
+    times = second_half(serial)
+    assert len(times) == 10 and times == second_half(parallel, parallel / "processor0")
+    cn_s = np.mean([whole_cloud(serial, t, parallel=False)[2] for t in times])
+    cn_p = np.mean([whole_cloud(parallel, t, parallel=True)[2] for t in times])
+    assert cn_s > 0.05, "the test needs contacts"
+    bound = K_CN * math.hypot(math.sqrt(2 * cn_s / n), math.sqrt(2 * cn_p / n))
+    assert abs(cn_p - cn_s) < bound, (cn_s, cn_p, bound)
+
+
+@pytest.fixture(scope="module")
+def elutriating_parallel(tmp_path_factory):
+    """test_base_case's short column at 0.4 m/s, on 2 ranks: particles cross
+    between the ranks and leave through the outlet."""
+    case = tmp_path_factory.mktemp("elutriation_parallel") / "bed"
+    shutil.copytree(TEMPLATE, case)
+    set_parameters(case, Lz=2e-3, vibratingHeight=1e-3, nzVibrating=5, nzAbove=5, Uinlet=0.4,
+                   nParticles=300, endTime=0.008, writeInterval=0.001)
+    fbald_run.run_case(case, nprocs=RANKS, progress=False)
+    return case
+
+
+def test_particles_conserved_with_transfers_and_escapes(elutriating_parallel):
+    case = elutriating_parallel
+    n = int(read_parameters(case)["nParticles"])
+    hist = cloud_history(case / "log.ultrasonicDPMFoam")
+    assert fatal_errors(case / "log.ultrasonicDPMFoam") == []
+    assert hist.added.iloc[-1] == n
+    assert hist.escaped.iloc[-1] > 0, "the test needs particles to leave"
+    assert ((hist.parcels + hist.escaped) == hist.added).all()
+    moved = 0
+    for t in readers.cloud_times(case / "processor0"):
+        clouds = rank_clouds(case, t)
+        moved += sum(int((c.particles.origProcId != k).sum()) for k, c in enumerate(clouds))
+        tags = [(int(p), int(i)) for c in clouds
+                for p, i in zip(c.particles.origProcId, c.particles.origId)]
+        step = hist.iloc[np.argmin(abs(hist.time - float(t)))]
+        assert len(tags) == len(set(tags)) == step.parcels
+    assert moved > 0, "the test needs particles to cross between the ranks"
