@@ -52,10 +52,16 @@ from fbald.parameters import set_parameters  # noqa: E402
 TEMPLATE = ROOT / "templates" / "fluidizedBed"
 RESULTS = HERE / "results"
 DT = 5e-6
+# name: (caseParameters, controlDict particleTracking)
 CONFIGS = {
-    "static": dict(meshMotion="staticFvMesh", amplitude=20e-6),
-    "still": dict(meshMotion="dynamicMotionSolverFvMesh", amplitude=0),
-    "vibrating": dict(meshMotion="dynamicMotionSolverFvMesh", amplitude=20e-6),
+    "static": (dict(meshMotion="staticFvMesh", amplitude=20e-6), "frozenMesh"),
+    "still": (dict(meshMotion="dynamicMotionSolverFvMesh", amplitude=0), "frozenMesh"),
+    "vibrating": (dict(meshMotion="dynamicMotionSolverFvMesh", amplitude=20e-6),
+                  "frozenMesh"),
+    "still, movingMesh tracking": (dict(meshMotion="dynamicMotionSolverFvMesh",
+                                        amplitude=0), "movingMesh"),
+    "vibrating, movingMesh tracking": (dict(meshMotion="dynamicMotionSolverFvMesh",
+                                            amplitude=20e-6), "movingMesh"),
 }
 PERF_GROUPS = {
     "InteractionLists rebuild": "InteractionLists<.*>::buildInteractionLists",
@@ -65,11 +71,16 @@ PERF_GROUPS = {
 }
 
 
-def make_case(root: Path, name: str, steps: int, **params) -> Path:
-    case = root / name
+def make_case(root: Path, name: str, steps: int, params: dict,
+              tracking: str) -> Path:
+    case = root / name.replace(",", "").replace(" ", "_")
     shutil.copytree(TEMPLATE, case)
     set_parameters(case, frequency=20e3, vibrationStart=0, deltaT=DT,
                    endTime=steps * DT, writeInterval=steps * DT, **params)
+    control = case / "system" / "controlDict"
+    text = control.read_text()
+    control.write_text(re.sub(r"^particleTracking\s+\w+;", f"particleTracking {tracking};",
+                              text, count=1, flags=re.M))
     run_app("blockMesh", case)
     run_app("fbald", case, "packing", ".")
     return case
@@ -125,15 +136,17 @@ def perf_shares(case: Path) -> dict | None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--steps", type=int, default=12)
+    ap.add_argument("--steps", type=int, default=40)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--perf", action="store_true",
+                    help="also sample one vibrating run with perf")
     args = ap.parse_args()
 
     rows = []
     with tempfile.TemporaryDirectory(prefix="wall_motion_cost_") as tmp:
         root = Path(tmp)
-        cases = {name: make_case(root, name, args.steps, **par)
-                 for name, par in CONFIGS.items()}
+        cases = {name: make_case(root, name, args.steps, *conf)
+                 for name, conf in CONFIGS.items()}
         for name, case in cases.items():
             runs = []
             for k in range(args.repeats):
@@ -149,11 +162,15 @@ def main() -> None:
                 "subcycles_per_step": runs[0]["subcycles"],
                 "rebuilds_per_step": runs[0]["rebuilds_per_step"],
             })
-        shares = perf_shares(cases["vibrating"])
+        shares = perf_shares(cases["vibrating"]) if args.perf else None
 
     base = rows[0]["median_step_s"]
+    base_sub = base / rows[0]["subcycles_per_step"]
     for r in rows:
         r["ratio_to_static"] = r["median_step_s"] / base
+        # the wall's speed shortens the Hertz impact time, so a vibrating
+        # step has more DEM sub-cycles: the cost per sub-cycle separates that
+        r["ratio_per_subcycle"] = (r["median_step_s"] / r["subcycles_per_step"]) / base_sub
 
     RESULTS.mkdir(exist_ok=True)
     with open(RESULTS / "wall_motion_cost.csv", "w", newline="") as fh:
@@ -168,13 +185,13 @@ def main() -> None:
         f" deltaT {DT:g} s, {args.steps} steps, median of {args.repeats} runs"
         " (per run: mean step after the second). Bar: vibrating <= 1.5x static.",
         "",
-        "| config | median s/step | runs | DEM sub-cycles/step | list rebuilds/step | x static |",
-        "|---|---|---|---|---|---|",
+        "| config | median s/step | runs | DEM sub-cycles/step | list rebuilds/step | x static | x static per sub-cycle |",
+        "|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         lines.append(f"| {r['config']} | {r['median_step_s']:.4f} | {r['runs_step_s']} |"
                      f" {r['subcycles_per_step']:.1f} | {r['rebuilds_per_step']:.1f} |"
-                     f" {r['ratio_to_static']:.2f} |")
+                     f" {r['ratio_to_static']:.2f} | {r['ratio_per_subcycle']:.2f} |")
     lines.append("")
     if shares:
         lines += ["Share of the vibrating run's samples (perf, inclusive):", "",
