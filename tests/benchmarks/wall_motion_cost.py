@@ -7,17 +7,20 @@ Method
     The base template (templates/fluidizedBed) at its smoke size (3 x 0.4 x
     20 mm, 15 x 2 x 100 cells, 1000 particles, JKR pair model and
     wallHertzMindlin), 20 kHz, deltaT = 5e-6 s (10 steps per period), the
-    vibration on from t = 0, three configurations:
+    vibration on from t = 0, five configurations:
       static   staticFvMesh (the wall never moves);
       still    dynamicMotionSolverFvMesh with A = 0: the mesh is "changing"
-               in every step (motion solve, InteractionLists rebuilt from
-               scratch, moving-mesh particle tracking) but nothing moves, so
+               in every step (motion solve, geometry) but nothing moves, so
                the DEM sub-cycles match the static run;
-      vibrating dynamicMotionSolverFvMesh, A = 20 um.
+      vibrating dynamicMotionSolverFvMesh, A = 20 um;
+    each moving one with particleTracking frozenMesh (the default: the DEM
+    on the start-of-step mesh held still) and movingMesh (upstream's
+    moving-tet tracking). The cost per DEM sub-cycle separates the wall's
+    effect on the sub-cycle count (its speed shortens the Hertz time).
     Cost per fluid step: the solver's ExecutionTime from the end of the
     second step to the end of the run, over the steps in between; each
     configuration run 3 times, the median of the three is reported.
-    Where `perf` exists, one more vibrating run is sampled (perf record
+    With --perf (and `perf` installed), one more vibrating run is sampled (perf record
     --call-graph dwarf) and the share of samples under
     InteractionLists::buildInteractionLists (the "Mesh changing, rebuilding
     InteractionLists from scratch" rebuild), under particle::movingTetGeometry
@@ -25,7 +28,7 @@ Method
     points at every call) and under the motion solver is given.
 
 Usage
-    python tests/benchmarks/wall_motion_cost.py [--steps N] [--repeats N]
+    python tests/benchmarks/wall_motion_cost.py [--steps N] [--repeats N] [--perf]
 Writes tests/benchmarks/results/wall_motion_cost.csv and wall_motion_cost.md.
 """
 from __future__ import annotations
