@@ -31,13 +31,12 @@ Usage
 #include "PhaseIncompressibleTurbulenceModel.H"
 #include "pimpleControl.H"
 #include "CorrectPhi.H"
-#include "basicCartesianCollidingCloud.H"
+#include "basicKinematicCollidingCloud.H"
 #include "JKRContactLaw.H"
 #include "ultrasonicWallDisplacementPointPatchVectorField.H"
 
-// Upstream's createFields.H names the cloud type through this macro: the
-// colliding cloud with Cartesian DEM sub-cycles (cartesianSubCycles)
-#define basicKinematicTypeCloud basicCartesianCollidingCloud
+// Upstream's createFields.H names the cloud type through this macro
+#define basicKinematicTypeCloud basicKinematicCollidingCloud
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
