@@ -8,7 +8,7 @@
 //   - a parcel is faster than maxParticleSpeed (system/controlDict, m/s).
 //
 // Default maxParticleSpeed: 50 times the reference speed, the largest of
-//   - the fixed gas speed on the boundary (the inlet),
+//   - the fixed gas speed on the boundary (the inlet's fixedValue),
 //   - the peak speed 2 pi f A of the vibrating walls,
 //   - the free-fall speed sqrt(2 g H) over the mesh's height H along g.
 // Nothing in the bed drives a parcel faster than a small multiple of these:
@@ -25,7 +25,9 @@
     scalar UwallRef = 0;
     forAll(mesh.boundaryMesh(), patchi)
     {
-        if (Uc.boundaryField()[patchi].fixesValue())
+        // fixedValue and derived types (inlet, walls), not the outlet's
+        // inflow-outflow condition, whose value is the gas's own
+        if (isA<fixedValueFvPatchVectorField>(Uc.boundaryField()[patchi]))
         {
             UgasRef = max(UgasRef, max(mag(Uc.boundaryField()[patchi])));
         }
