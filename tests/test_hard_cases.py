@@ -402,17 +402,18 @@ def test_user_speed_limit_stops(tmp_path):
     m = re.search(r"Parcel speed (\S+) m/s .* above maxParticleSpeed 0.1 m/s", msg)
     assert m, msg
     assert float(m.group(1)) > 0.1
-    assert "(default" not in msg
+    assert "(system/controlDict)" in msg and "(default" not in msg
 
 
-@pytest.mark.parametrize("value", ["0", "-1", "fast"])
+@pytest.mark.parametrize("value", ["0", "-1", "fast", "1 2"])
 def test_bad_speed_limit_is_refused(tmp_path, value):
+    """One line naming the entry, its value and what is allowed; nothing written."""
     run = solve("bad", tmp_path / "bed", dict(nParticles=10, deltaT=1e-5, endTime=2e-5,
                                               writeInterval=2e-5),
                 control=[f"maxParticleSpeed {value};"])
     assert run.returncode != 0
     msg = fatal_message(run.log)
-    assert "maxParticleSpeed" in msg
+    assert f"maxParticleSpeed {value} is not allowed: one speed in m/s above 0" in msg
     assert "controlDict" in msg
     assert times(run.case) == []
 

@@ -58,15 +58,40 @@
     const scalar Uref = max(UgasRef, max(UwallRef, UfallRef));
 
     scalar maxSpeed = speedFactor*Uref;
-    const bool userLimit =
-        controls.readIfPresent("maxParticleSpeed", maxSpeed);
-    if (userLimit && !(maxSpeed > 0 && maxSpeed < VGREAT))
+    const entry* limitPtr =
+        controls.findEntry("maxParticleSpeed", keyType::LITERAL);
+    const bool userLimit = limitPtr;
+    if (userLimit)
     {
-        FatalIOErrorInFunction(controls)
-            << "maxParticleSpeed " << maxSpeed << " is not allowed: a speed"
-            << " in m/s above 0 (default " << speedFactor << " x the"
-            << " reference speed, here " << speedFactor*Uref << ")"
-            << exit(FatalIOError);
+        // One number above 0, or one line naming the entry
+        bool valid = limitPtr->isStream();
+        if (valid)
+        {
+            ITstream& is = limitPtr->stream();
+            token tok(is);
+            valid = tok.isNumber() && is.eof();
+            if (valid)
+            {
+                maxSpeed = tok.number();
+            }
+        }
+        if (!valid || !(maxSpeed > 0 && maxSpeed < VGREAT))
+        {
+            OStringStream given;
+            if (limitPtr->isStream())
+            {
+                for (const token& tok : limitPtr->stream())
+                {
+                    given << ' ' << tok;
+                }
+            }
+            FatalIOErrorInFunction(controls)
+                << "maxParticleSpeed" << given.str().c_str()
+                << " is not allowed: one speed in m/s above 0 (default "
+                << speedFactor << " x the reference speed, here "
+                << speedFactor*Uref << " m/s)"
+                << exit(FatalIOError);
+        }
     }
 
     // The cloud: non-finite parcels, and the fastest parcel
@@ -131,21 +156,26 @@
             << "Parcel speed " << Umax << " m/s at " << xFastest
             << " is above maxParticleSpeed " << maxSpeed << " m/s at time "
             << runTime.timeName();
-        if (!userLimit)
+        if (userLimit)
+        {
+            FatalError
+                << " (system/controlDict)" << nl
+                << "    Raise maxParticleSpeed if such speeds are physical.";
+        }
+        else
         {
             FatalError
                 << " (default: " << speedFactor << " x the reference speed "
                 << Uref << " m/s, the largest of the inlet gas speed "
                 << UgasRef << " m/s, the vibrating-wall speed 2 pi f A "
                 << UwallRef << " m/s and the free-fall speed sqrt(2 g H) "
-                << UfallRef << " m/s)";
+                << UfallRef << " m/s)" << nl
+                << "    No input drives a parcel this fast: the DEM"
+                << " integration is gaining energy. Lower the DEM sub-step"
+                << " (maxDEMRayleighRatio, rayleighFraction) or deltaT, or"
+                << " start without overlaps; set maxParticleSpeed in"
+                << " system/controlDict if such speeds are physical.";
         }
-        FatalError
-            << nl
-            << "    The cloud is gaining energy no input supplies: lower the"
-            << " DEM sub-step (maxDEMRayleighRatio, rayleighFraction) or"
-            << " deltaT, or start without overlaps; set maxParticleSpeed in"
-            << " system/controlDict if such speeds are physical."
-            << exit(FatalError);
+        FatalError << exit(FatalError);
     }
 }
