@@ -238,6 +238,13 @@ def test_particles_conserved(hard):
     assert len(present) == hist.parcels.iloc[-1]
     assert np.array_equal(np.sort(np.concatenate([left, present])), np.arange(n))
 
+    # and none slipped out of the column (behind the moving wall, say)
+    p, A = hard.par, hard.par["amplitude"] if wall_speed(hard.par) > 0 else 0.0
+    for t in cloud_times(hard.case):
+        c = read_cloud(hard.case, t).particles
+        assert ((c.x > -A) & (c.x < p["Lx"])).all(), t
+        assert ((c.y > 0) & (c.y < p["Ly"]) & (c.z > 0) & (c.z < p["Lz"])).all(), t
+
 
 def test_energy_bounded(hard):
     hist = cloud_history(hard.log)
