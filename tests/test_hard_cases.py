@@ -28,10 +28,9 @@ import pytest
 from fbald.foam import foam_command
 from fbald.logs import cloud_history, fatal_errors, last_time
 from fbald.packing import lattice_bed, write_positions
-from fbald.post.contacts import contacts_from_records, contacts_geometric, agglomerate_sizes
+from fbald.post.contacts import agglomerate_sizes, contacts_from_records, contacts_geometric
 from fbald.post.readers import cloud_times, read_cloud, times
-from hard_case_bounds import (EPS_RANDOM_CLOSE, G, jkr_curve, kinetic_energy_bound, particle_mass,
-                              wall_speed)
+from hard_case_bounds import EPS_RANDOM_CLOSE, G, jkr_curve, kinetic_energy_bound, wall_speed
 from test_contact_guard import guard_lines, rayleigh
 from wall_cases import SMALL_BED, bed_case, parameters, read_points
 
@@ -58,6 +57,8 @@ def at_rayleigh_ratio(ratio, steps=200):
                 writeInterval=steps * dt / 4)
 
 
+FIVE_STEP_IMPACTS = {"collisionResolutionSteps 12;": "collisionResolutionSteps 5;"}
+
 # name: caseParameters, start (None: fbald packing; a number: a lattice of
 # neighbours overlapping by that fraction of d), cloud and control edits
 CASES = {
@@ -65,8 +66,7 @@ CASES = {
     "5-steps-per-period": dict(par=vibrating(steps=5)),
     # resting cohesive contacts at 0.3 t_R; impacts resolved in 5 sub-steps
     # (not 12) so that the Rayleigh bound, not the impact time, sets the step
-    "DEM-step-at-limit": dict(par=at_rayleigh_ratio(0.3), start=0.01,
-                              cloud={"collisionResolutionSteps 12;": "collisionResolutionSteps 5;"}),
+    "DEM-step-at-limit": dict(par=at_rayleigh_ratio(0.3), start=0.01, cloud=FIVE_STEP_IMPACTS),
     # every lattice neighbour in contact at 0.4 um (near the JKR rest overlap)
     "gamma-x10-agglomerate": dict(par=dict(vibrating(), surfaceEnergy=4e-4), start=0.01),
     # solid fraction pi/6/0.9^3 = 0.72, above random close packing
@@ -270,8 +270,7 @@ def test_energy_bounded(hard):
 # ------------------------------------------------- what each case is made of
 
 def test_dem_step_at_the_limit(hard_run):
-    """Every step's sub-step is 0.3 t_R, the guard's limit, and the bed is
-    one agglomerate of touching particles from the start."""
+    """Every step's sub-step is 0.3 t_R (3 sub-cycles), the guard's limit."""
     run = hard_run("DEM-step-at-limit")
     lines = np.array(guard_lines(run.log))
     assert len(lines) >= round(run.par["endTime"] / run.par["deltaT"]) - 1
@@ -341,7 +340,7 @@ def test_dem_step_above_the_limit_stops(tmp_path):
     """rayleighFraction 0.31 with the default maxDEMRayleighRatio 0.3: the
     first step with particles stops, naming both numbers."""
     run = solve("DEM-step-above-limit", tmp_path / "bed", at_rayleigh_ratio(0.31), start=0.01,
-                cloud={"collisionResolutionSteps 12;": "collisionResolutionSteps 5;"})
+                cloud=FIVE_STEP_IMPACTS)
     assert run.returncode != 0
     msg = fatal_message(run.log)
     m = re.search(r"sub-step (\S+) s is (\S+) of the Rayleigh time step (\S+) s, above"
