@@ -31,12 +31,13 @@ Usage
 #include "PhaseIncompressibleTurbulenceModel.H"
 #include "pimpleControl.H"
 #include "CorrectPhi.H"
-#include "basicKinematicCollidingCloud.H"
+#include "basicCartesianCollidingCloud.H"
 #include "JKRContactLaw.H"
 #include "ultrasonicWallDisplacementPointPatchVectorField.H"
 
-// Upstream's createFields.H names the cloud type through this macro
-#define basicKinematicTypeCloud basicKinematicCollidingCloud
+// Upstream's createFields.H names the cloud type through this macro: the
+// colliding cloud with Cartesian DEM sub-cycles (cartesianSubCycles)
+#define basicKinematicTypeCloud basicCartesianCollidingCloud
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -40,7 +40,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
-#include "basicKinematicCollidingCloud.H"
+#include "basicCartesianCollidingCloud.H"
 #include "JKRContactLaw.H"
 #include "IOmanip.H"
 
@@ -129,7 +129,7 @@ int main(int argc, char *argv[])
         dimensionedVector("U", dimVelocity, Zero)
     );
 
-    basicKinematicCollidingCloud cloud("kinematicCloud", rho, U, mu, g);
+    basicCartesianCollidingCloud cloud("kinematicCloud", rho, U, mu, g);
 
     if (cloud.size() == 0)
     {

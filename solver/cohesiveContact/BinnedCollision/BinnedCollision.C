@@ -6,6 +6,7 @@
 #include "PairModel.H"
 #include "WallModel.H"
 #include "PairHertzMindlinJKR.H"
+#include "WallHertzMindlin.H"
 #include "wallPolyPatch.H"
 #include "cyclicPolyPatch.H"
 #include "PstreamBuffers.H"
@@ -170,7 +171,8 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
                 same = false;
                 break;
             }
-            positions_[i] = p.position();
+            positions_[i] =
+                externalPositions_ ? (*externalPositions_)[i] : p.position();
             p.f() = Zero;
             p.torque() = Zero;
             ++i;
@@ -189,7 +191,8 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
         {
             parcels_[i] = &p;
             origIds_[i] = p.origId();
-            positions_[i] = p.position();
+            positions_[i] =
+                externalPositions_ ? (*externalPositions_)[i] : p.position();
             p.f() = Zero;
             p.torque() = Zero;
             ++i;
@@ -595,7 +598,9 @@ void Foam::BinnedCollision<CloudType>::exchangeHalo()
             autoPtr<particle> copy(parcels_[i]->clone());
             parcelType& q = refCast<parcelType>(copy());
             q.prepareForInteractionListReferral(identity);
-            toProc << q;
+            // The position this sub-step sees (Cartesian sub-cycles move
+            // parcels without updating their barycentric coordinates)
+            toProc << q << positions_[i];
         }
     }
 
@@ -618,8 +623,9 @@ void Foam::BinnedCollision<CloudType>::exchangeHalo()
         {
             parcelType* qPtr =
                 typename parcelType::iNew(mesh)(fromProc).ptr();
-            const barycentric& c = qPtr->coordinates();
-            haloPositions_.append(point(c.b(), c.c(), c.d()));
+            point x;
+            fromProc >> x;
+            haloPositions_.append(x);
             qPtr->correctAfterInteractionListReferral(0);
             received.append(qPtr);
         }
@@ -755,6 +761,10 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
     const labelList& patchID = mesh.boundaryMesh().patchID();
     const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
 
+    // The project's wall model takes the positions computed here
+    const WallHertzMindlin<CloudType>* hertzWallPtr =
+        dynamic_cast<const WallHertzMindlin<CloudType>*>(&wallModel_());
+
     DynamicList<point> flatSitePoints;
     DynamicList<scalar> flatSiteExclusionDistancesSqr;
     DynamicList<WallSiteData<vector>> flatSiteData;
@@ -880,14 +890,29 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
             }
         }
 
-        wallModel_->evaluateWall
-        (
-            p,
-            flatSitePoints,
-            flatSiteData,
-            sharpSitePoints,
-            sharpSiteData
-        );
+        if (hertzWallPtr)
+        {
+            hertzWallPtr->evaluateWall
+            (
+                p,
+                pos,
+                flatSitePoints,
+                flatSiteData,
+                sharpSitePoints,
+                sharpSiteData
+            );
+        }
+        else
+        {
+            wallModel_->evaluateWall
+            (
+                p,
+                flatSitePoints,
+                flatSiteData,
+                sharpSitePoints,
+                sharpSiteData
+            );
+        }
     }
 }
 
@@ -918,7 +943,8 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     ),
     valid_(false),
     nSteps_(0),
-    nBuilds_(0)
+    nBuilds_(0),
+    externalPositions_(nullptr)
 {
     using namespace contactCoeffs;
     const dictionary& coeffs = this->coeffDict();
@@ -984,7 +1010,8 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     analyticWallMotion_(cm.analyticWallMotion_),
     valid_(false),
     nSteps_(0),
-    nBuilds_(0)
+    nBuilds_(0),
+    externalPositions_(nullptr)
 {
     // The pair and wall models cannot be cloned
     NotImplemented;
@@ -1026,6 +1053,25 @@ Foam::label Foam::BinnedCollision<CloudType>::nSubCycles() const
     }
 
     return nSubCycles;
+}
+
+
+template<class CloudType>
+bool Foam::BinnedCollision<CloudType>::cartesianModels() const
+{
+    return
+        isA<PairHertzMindlinJKR<CloudType>>(pairModel_())
+     && isA<WallHertzMindlin<CloudType>>(wallModel_());
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::setPositions
+(
+    const UList<point>* positions
+)
+{
+    externalPositions_ = positions;
 }
 
 

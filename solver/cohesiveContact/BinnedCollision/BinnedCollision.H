@@ -208,6 +208,10 @@ class BinnedCollision
         label nSteps_;
         label nBuilds_;
 
+        //- Positions given by the cloud (Cartesian sub-cycles), in cloud
+        //  order, or nullptr: from the barycentric coordinates
+        const UList<point>* externalPositions_;
+
 
     // Private Member Functions
 
@@ -301,6 +305,15 @@ public:
 
         //- Evaluate the collisions of one sub-step
         virtual void collide();
+
+        //- Whether the pair and wall models take Cartesian positions
+        //  (pairHertzMindlinJKR, wallHertzMindlin): then the cloud may give
+        //  the positions itself (CartesianCollidingCloud)
+        bool cartesianModels() const;
+
+        //- Take the parcels' positions from the cloud (in cloud order)
+        //  until called with nullptr
+        void setPositions(const UList<point>* positions);
 };
 
 

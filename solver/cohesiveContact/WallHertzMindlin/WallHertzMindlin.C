@@ -30,12 +30,13 @@ template<class CloudType>
 void Foam::WallHertzMindlin<CloudType>::evaluateSite
 (
     typename CloudType::parcelType& p,
+    const point& x,
     const point& site,
     const WallSiteData<vector>& data
 ) const
 {
     const scalar r = 0.5*p.d();
-    const vector r_PW = p.position() - site;
+    const vector r_PW = x - site;
     const scalar dist = mag(r_PW);
     const scalar delta = r - dist;
 
@@ -227,14 +228,37 @@ void Foam::WallHertzMindlin<CloudType>::evaluateWall
     const List<WallSiteData<vector>>& sharpSiteData
 ) const
 {
+    evaluateWall
+    (
+        p,
+        p.position(),
+        flatSitePoints,
+        flatSiteData,
+        sharpSitePoints,
+        sharpSiteData
+    );
+}
+
+
+template<class CloudType>
+void Foam::WallHertzMindlin<CloudType>::evaluateWall
+(
+    typename CloudType::parcelType& p,
+    const point& x,
+    const List<point>& flatSitePoints,
+    const List<WallSiteData<vector>>& flatSiteData,
+    const List<point>& sharpSitePoints,
+    const List<WallSiteData<vector>>& sharpSiteData
+) const
+{
     forAll(flatSitePoints, i)
     {
-        evaluateSite(p, flatSitePoints[i], flatSiteData[i]);
+        evaluateSite(p, x, flatSitePoints[i], flatSiteData[i]);
     }
 
     forAll(sharpSitePoints, i)
     {
-        evaluateSite(p, sharpSitePoints[i], sharpSiteData[i]);
+        evaluateSite(p, x, sharpSitePoints[i], sharpSiteData[i]);
     }
 }
 

@@ -97,10 +97,11 @@ class WallHertzMindlin
 
     // Private Member Functions
 
-        //- Evaluate one wall site
+        //- Evaluate one wall site for the parcel at x
         void evaluateSite
         (
             typename CloudType::parcelType& p,
+            const point& x,
             const point& site,
             const WallSiteData<vector>& data
         ) const;
@@ -149,6 +150,18 @@ public:
         virtual void evaluateWall
         (
             typename CloudType::parcelType& p,
+            const List<point>& flatSitePoints,
+            const List<WallSiteData<vector>>& flatSiteData,
+            const List<point>& sharpSitePoints,
+            const List<WallSiteData<vector>>& sharpSiteData
+        ) const;
+
+        //- Calculate the wall interaction for a parcel whose Cartesian
+        //  position x the caller has computed (binnedCollision)
+        void evaluateWall
+        (
+            typename CloudType::parcelType& p,
+            const point& x,
             const List<point>& flatSitePoints,
             const List<WallSiteData<vector>>& flatSiteData,
             const List<point>& sharpSitePoints,

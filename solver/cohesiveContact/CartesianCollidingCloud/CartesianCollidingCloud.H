@@ -1,0 +1,160 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+-------------------------------------------------------------------------------
+Class
+    Foam::CartesianCollidingCloud
+
+Description
+    A colliding cloud whose DEM sub-cycles move the parcels in Cartesian
+    coordinates and track them through the mesh once per fluid step.
+
+    Upstream's CollidingCloud tracks every parcel through the mesh in every
+    collision sub-cycle (three passes over the cloud, barycentric tracking,
+    the fluid forces re-interpolated); with binnedCollision that was about
+    half of a DEM step's cost. Here, for each fluid step of n sub-cycles:
+
+      - the gas values at each parcel (Uc, rhoc, muc) are interpolated once;
+      - each sub-cycle: half kick with the stored contact force, drift
+        x += U dt_s, the fluid forces over dt_s (the parcel's own calc,
+        implicit drag included, with the cached gas values, sources into the
+        start cell), binnedCollision on the Cartesian positions, half kick;
+      - the parcel is then tracked once from its start to its end position
+        (patch interactions, escapes and processor transfers as upstream),
+        with the forces switched off and the displacement over the step as
+        its velocity; its true velocity waits in UTurb, which nothing reads
+        without a dispersion model.
+
+    The gas is interpolated at the start-of-step position: a parcel moves a
+    small part of a cell per fluid step (the cloud's maxCo). It needs the
+    contact models that take Cartesian positions (pairHertzMindlinJKR,
+    wallHertzMindlin) inside binnedCollision, and no dispersion model;
+    otherwise, or with one sub-cycle, the cloud moves as upstream.
+
+    Selected by the cloud's solution entry (kinematicCloudProperties):
+
+        solution { cartesianSubCycles yes; }    // default no
+
+SourceFiles
+    CartesianCollidingCloud.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef CartesianCollidingCloud_H
+#define CartesianCollidingCloud_H
+
+#include "DynamicList.H"
+#include "pointField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class CloudType> class BinnedCollision;
+
+/*---------------------------------------------------------------------------*\
+                   Class CartesianCollidingCloud Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class CartesianCollidingCloud
+:
+    public CloudType
+{
+public:
+
+    typedef typename CloudType::parcelType parcelType;
+
+    typedef BinnedCollision<typename CloudType::collidingCloudType>
+        binnedType;
+
+
+private:
+
+    // Private data
+
+        //- Cartesian sub-cycles requested (solution dictionary)
+        bool cartesianSubCycles_;
+
+        //- Parcels of this fluid step, in cloud order
+        DynamicList<parcelType*> parcels_;
+
+        //- Start-of-step and current positions
+        DynamicList<point> x0_;
+        DynamicList<point> x_;
+
+        //- Gas values at the start-of-step positions
+        DynamicList<vector> Uc_;
+        DynamicList<scalar> rhoc_;
+        DynamicList<scalar> muc_;
+
+
+    // Private Member Functions
+
+        //- The collision model when it can take Cartesian positions,
+        //  otherwise nullptr
+        binnedType* binnedEngine();
+
+        //- No copy construct
+        CartesianCollidingCloud(const CartesianCollidingCloud&) = delete;
+
+        //- No copy assignment
+        void operator=(const CartesianCollidingCloud&) = delete;
+
+
+public:
+
+    // Constructors
+
+        //- Construct given carrier gas fields, as CollidingCloud
+        CartesianCollidingCloud
+        (
+            const word& cloudName,
+            const volScalarField& rho,
+            const volVectorField& U,
+            const volScalarField& mu,
+            const dimensionedVector& g,
+            bool readFields = true
+        );
+
+
+    //- Destructor
+    virtual ~CartesianCollidingCloud() = default;
+
+
+    // Member Functions
+
+        //- Whether Cartesian sub-cycles are in use for this cloud
+        bool cartesianSubCycles() const
+        {
+            return cartesianSubCycles_;
+        }
+
+        //- Evolve the cloud
+        void evolve();
+
+        //- Particle motion: Cartesian sub-cycles, or upstream's
+        template<class TrackCloudType>
+        void motion
+        (
+            TrackCloudType& cloud,
+            typename parcelType::trackingData& td
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "CartesianCollidingCloud.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
