@@ -114,6 +114,9 @@ def check_case(case: Path | str, job: Job) -> None:
     """Refuse a case the job cannot run: decomposed for another rank count,
     or a mesh the ranks cannot be laid out on."""
     case = Path(case).resolve()
+    if re.search(r"\s", str(case)):
+        raise SlurmError(f"{str(case)!r}: #SBATCH lines cannot hold a path with white space; "
+                         f"allowed: a case path without spaces")
     decomposed = processor_count(case)
     if decomposed and decomposed != job.nprocs:
         raise SlurmError(f"{case} is decomposed for {decomposed} ranks, not {job.nprocs}: "

@@ -133,6 +133,16 @@ def test_job_options_need_slurm(case):
     assert snapshot(case) == before
 
 
+def test_path_with_spaces(tmp_path, case):
+    spaced = tmp_path / "my bed"
+    case.rename(spaced)
+    before = snapshot(spaced)
+    done = fbald("run", str(spaced), "--slurm")
+    assert done.returncode == 2 and "white space" in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1
+    assert snapshot(spaced) == before
+
+
 def test_decomposed_for_other_ranks(case):
     (case / "processor0").mkdir()
     (case / "processor1").mkdir()
