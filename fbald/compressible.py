@@ -7,8 +7,8 @@ column. This module builds two gas-only cases from templates/fluidizedBed on
 the same mesh and the same ultrasonicWallDisplacement wall
 (dynamicMotionSolverFvMesh):
 
-- ``incompressible``: the template itself with the cloud inactive, run by
-  ultrasonicDPMFoam (the project's gas);
+- ``incompressible``: the template itself with an empty cloud (no parcel
+  injected), run by ultrasonicDPMFoam (the project's gas);
 - ``compressible``: the template's mesh, wall motion and monitors with
   templates/compressibleGas on top (rhoPimpleFoam, nitrogen as a perfect
   gas at the bed's T, p and mu), the outlet either at fixed pressure or
@@ -79,6 +79,7 @@ class Setup:
     ramp: int = 2             # sin^2 ramp of the wall over the first periods
     cfl: float = 0.5          # acoustic Courant number c dt/dx
     outlet: str = "fixedValue"
+    steps_per_period: int | None = None   # instead of the acoustic step (the library's: 10)
 
     def check(self) -> None:
         if not self.frequency > 0:
@@ -90,6 +91,8 @@ class Setup:
                              f"({self.periods - self.ramp})")
         if not 0 < self.cfl <= 2:
             raise ValueError(f"cfl {self.cfl}: the acoustic Courant number must be in (0, 2]")
+        if self.steps_per_period is not None and self.steps_per_period < 5:
+            raise ValueError(f"steps_per_period {self.steps_per_period}: must be at least 5")
         if self.outlet not in OUTLETS:
             raise ValueError(f"outlet {self.outlet!r}: must be one of {', '.join(OUTLETS)}")
 
@@ -97,7 +100,7 @@ class Setup:
 def bed_parameters(setup: Setup) -> dict:
     """The caseParameters both models share for ``setup``."""
     p = read_parameters(BED)
-    n = acoustic_steps(dict(p, ny=1), setup.frequency, setup.cfl)
+    n = setup.steps_per_period or acoustic_steps(dict(p, ny=1), setup.frequency, setup.cfl)
     dt = 1.0 / (setup.frequency * n)
     end = setup.periods / setup.frequency
     return dict(ny=1, amplitude=setup.amplitude, frequency=setup.frequency,
@@ -117,11 +120,9 @@ def build(dest: Path | str, model: str, setup: Setup) -> Path:
     params = bed_parameters(setup)
     if model == "incompressible":
         shutil.copytree(BED, dest, ignore=shutil.ignore_patterns("Allrun", "Allclean"))
-        cloud = dest / "constant" / "kinematicCloudProperties"
-        text = cloud.read_text()
-        if "active          true;" not in text:
-            raise RuntimeError(f"{cloud}: no 'active true;' entry to switch off")
-        cloud.write_text(text.replace("active          true;", "active          false;", 1))
+        # the cloud stays active (the solver's guards read its collision
+        # model) but holds no parcel: its injector starts from no positions
+        (dest / "constant" / "kinematicCloudPositions").write_text(EMPTY_POSITIONS)
         _write_steps_literal(dest / "system" / "controlDict", params)
     else:
         shutil.copytree(GAS, dest)
@@ -131,11 +132,23 @@ def build(dest: Path | str, model: str, setup: Setup) -> Path:
         write_parameters(dest / "system" / "gasParameters", {"outletCondition": setup.outlet})
     set_parameters(dest, **params)
     run_app("blockMesh", dest)
-    if model == "incompressible":
-        # the inactive cloud still constructs its injector, which reads them
-        run_app("fbald", dest, "packing", ".")
     return dest
 
+
+EMPTY_POSITIONS = """FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       vectorField;
+    location    "constant";
+    object      kinematicCloudPositions;
+}
+
+// no parcels: the gas alone
+0
+(
+)
+"""
 
 EVAL_STEPS = "#eval{ floor($writeInterval/$deltaT + 0.5) }"
 
@@ -270,11 +283,12 @@ class Waves:
     """Plane waves on the axis: p(z) = Re[(P e^{-ikz} + Q e^{ikz}) e^{i omega t}]."""
     speed: float          # omega / Re k (m/s)
     attenuation: float    # -Im k (1/m), > 0 for a wave decaying upward
-    reflection: float     # |Q / P| at z = 0
+    reflection: float     # |Q e^{ikL} / (P e^{-ikL})|: reflection at the outlet z = L
     residual: float       # relative misfit of the two-wave fit
 
 
-def plane_waves(z: np.ndarray, a: np.ndarray, frequency: float, c0: float) -> Waves:
+def plane_waves(z: np.ndarray, a: np.ndarray, frequency: float, c0: float,
+                outlet: float) -> Waves:
     """Fit an upgoing and a downgoing damped wave to complex amplitudes a(z).
 
     For a complex k the amplitudes P, Q are a linear least-squares fit; k
@@ -298,8 +312,10 @@ def plane_waves(z: np.ndarray, a: np.ndarray, frequency: float, c0: float) -> Wa
                     options=dict(initial_simplex=start, xatol=1e-8, fatol=1e-14,
                                  maxiter=4000))
     norm, (P, Q) = fit(best.x)
+    k = best.x[0] + 1j * best.x[1]
     return Waves(speed=omega / best.x[0], attenuation=-best.x[1],
-                 reflection=abs(Q / P), residual=norm / np.linalg.norm(a))
+                 reflection=abs(Q / P * np.exp(2j * k * outlet)),
+                 residual=norm / np.linalg.norm(a))
 
 
 def axis_waves(case: Path | str, setup: Setup) -> Waves:
@@ -313,7 +329,7 @@ def axis_waves(case: Path | str, setup: Setup) -> Waves:
     w = window(t, setup)
     above = np.flatnonzero(loc[:, 2] > p["vibratingHeight"] * 1.25)
     a = np.array([harmonic(t[w], tab[w, 1 + i], setup.frequency) for i in above])
-    return plane_waves(loc[above, 2], a, setup.frequency, sound_speed(p["TGas"]))
+    return plane_waves(loc[above, 2], a, setup.frequency, sound_speed(p["TGas"]), p["Lz"])
 
 
 # ------------------------------------------------------ measured table use

@@ -28,6 +28,8 @@ MACH_INCOMPRESSIBLE = 0.3
 SLIP_MATTERS = 0.05      # Cc - 1 above which continuum drag is off by more than 5 %
 MIN_STEPS_PER_PERIOD = 10
 MAX_DEM_RAYLEIGH = 0.3   # the solver's maxDEMRayleighRatio default
+HELMHOLTZ_COMPACT = 0.3  # k Lz below which the column's gas moves as one (incompressible)
+ACOUSTIC_ERROR = 0.10    # measured incompressible error (at f) that is still adequate
 
 
 @dataclass
@@ -74,6 +76,8 @@ def numbers(p: dict) -> dict[str, Number]:
         Number("Cc", cc, "slip (Cunningham) factor: continuum drag / slip drag"),
         Number("Bo_c", cohesion / weight, "cohesion / weight, 3 pi gamma R* / (m g)"),
         Number("Ma_wall", u_wall / c, "wall Mach number, 2 pi f A / c"),
+        Number("He", omega * p["Lz"] / c, "Helmholtz number k Lz = 2 pi f Lz / c = 2 pi Lz / "
+               f"wavelength (the column is acoustically compact below ~{HELMHOLTZ_COMPACT:g})"),
         Number("delta/dx", delta / dx, "Stokes layer sqrt(2 nu / omega) / first cell width"),
         Number("N_period", 1 / (f * dt), "fluid steps per vibration period, 1 / (f deltaT)"),
         Number("dtDEM/t_R", dt / n_sub / t_r, "DEM sub-step / Rayleigh step"),
@@ -116,6 +120,8 @@ def choices(p: dict) -> list[Choice]:
                       f"wavelength c/f = {x['wavelength']*1e3:.3g} mm" if vib else
                       "no wall motion; gas speeds ~ Uinlet, Mach ~ "
                       f"{p['Uinlet']/x['c']:.1g}"))
+    if vib:
+        out.append(acoustics(p, n["He"].value, x["wavelength"]))
     cc = n["Cc"].value
     out.append(Choice("drag", "slip correction matters" if cc - 1 > SLIP_MATTERS else "continuum drag",
                       f"Kn = {n['Kn'].value:.2g}, Cc = {cc:.3g}: continuum drag overestimates the "
@@ -145,6 +151,51 @@ def choices(p: dict) -> list[Choice]:
                       f"largest JKR tension 3 pi gamma R* = {x['cohesion']:.3g} N = {bo:.3g} weights "
                       f"(the paper's 1.5 pi gamma R* convention gives {bo/2:.3g})"))
     return out
+
+
+def acoustics(p: dict, he: float, wavelength: float, table=None) -> Choice:
+    """Is the incompressible gas adequate for the case's wall frequency?
+
+    From the Helmholtz number alone when the column is compact; otherwise
+    from the measured table of tests/benchmarks/compressible_gas.py (the
+    row nearest in frequency, against the waveTransmissive outlet, the
+    reactor's), when it exists."""
+    from . import compressible
+
+    head = (f"wavelength c/f = {wavelength*1e3:.3g} mm against the column's Lz = "
+            f"{p['Lz']*1e3:.3g} mm, k Lz = {he:.2g}")
+    if he < HELMHOLTZ_COMPACT:
+        return Choice("acoustics", "incompressible adequate",
+                      f"{head}: the column is compact, its gas moves as one")
+    rows = compressible.measured() if table is None else table
+    row = compressible.nearest(rows, float(p["frequency"]), "waveTransmissive")
+    if row is None:
+        return Choice("acoustics", "suspect (unmeasured)",
+                      f"{head} (>= {HELMHOLTZ_COMPACT:g}): sound takes {he / (2 * math.pi):.2g} "
+                      "of a period to cross the column, which the incompressible gas makes "
+                      "instantaneous; tests/benchmarks/compressible_gas.py measures the error")
+    fixed = compressible.nearest(rows, float(p["frequency"]), "fixedValue")
+    u_err, dp = row["ux_wall_error"], row["dp_ratio"]
+    u_ok = u_err <= ACOUSTIC_ERROR
+    p_ok = abs(dp - 1) <= ACOUSTIC_ERROR
+    choice = ("incompressible adequate" if u_ok and p_ok else
+              "incompressible: velocity" if u_ok else
+              "compressible needed")
+    where = (f"measured at {row['frequency_Hz']/1e3:g} kHz, {row['amplitude_m']*1e6:g} um on the "
+             f"{row['Lz_m']*1e3:.3g} mm template column (k Lz {row['helmholtz_kLz']:.2g}; "
+             "tests/benchmarks/results/compressible_gas.csv)")
+    verdict = (f"the incompressible gas is {'adequate' if u_ok else 'not adequate'} for the "
+               f"near-wall gas velocity (off by {u_err:.0%} in the first cells, amplitude and "
+               f"phase; {row['ux_line_error']:.0%} along x at mid height, gasLineX"
+               + (f"; {row['ux_wall_error_inc10']:.0%} at the library's 10 steps per period, "
+                  "mostly the half-step lag of the wall velocity"
+                  if "ux_wall_error_inc10" in row else "")
+               + ") and "
+               f"{'adequate' if p_ok else 'not adequate'} for the pressure signal (inlet-outlet "
+               f"dp amplitude {dp:.3g} x the compressible gas's"
+               + (f", {fixed['dp_ratio']:.3g} x with a fixed-pressure outlet" if fixed else "")
+               + f"); limit {ACOUSTIC_ERROR:.0%}")
+    return Choice("acoustics", choice, f"{head}; {where}: {verdict}")
 
 
 def simulation_type(p: dict) -> str:

@@ -88,3 +88,57 @@ def test_cli_prints_every_case(capsys):
         for symbol in ("Re_p", "Kn", "Cc", "Bo_c", "Ma_wall", "delta/dx", "N_period",
                        "dtDEM/t_R", "dx/d", "turbulence", "compressibility", "drag"):
             assert symbol in out
+
+
+def test_helmholtz_number_by_hand(paper):
+    """k Lz = 2 pi f Lz / c with c = sqrt(1.4 R T) ~ 419 m/s (notes: wavelength
+    ~21 mm at 20 kHz): about 2 pi x 20/21 = 6 for the paper's 20 mm column."""
+    n, x = scene.numbers(paper)
+    c = math.sqrt(1.4 * 296.8 * 423)
+    assert c == pytest.approx(419, rel=2e-3)
+    assert x["wavelength"] == pytest.approx(21e-3, rel=0.01)
+    assert n["He"].value == pytest.approx(2 * math.pi * 20e3 * 20e-3 / c, rel=1e-12)
+    assert n["He"].value == pytest.approx(6.0, rel=0.01)
+
+
+def _row(f, outlet, u_err, dp):
+    return dict(frequency_Hz=f, amplitude_m=20e-6, outlet=outlet, Lz_m=0.02,
+                helmholtz_kLz=2 * math.pi * f * 0.02 / 419.3, ux_wall_error=u_err,
+                ux_line_error=2 * u_err, dp_ratio=dp)
+
+
+def test_acoustics_statement(paper):
+    """Compact column: adequate from k Lz alone; otherwise the measured row
+    nearest in frequency (waveTransmissive outlet) decides, 10 % limit."""
+    he = lambda p: scene.numbers(p)[0]["He"].value        # noqa: E731
+    lam = lambda p: scene.numbers(p)[1]["wavelength"]     # noqa: E731
+    slow = dict(paper, frequency=200.0)                   # k Lz = 0.06
+    c = scene.acoustics(slow, he(slow), lam(slow), table=[])
+    assert c.choice == "incompressible adequate" and "compact" in c.reason
+    c = scene.acoustics(paper, he(paper), lam(paper), table=[])
+    assert c.choice == "suspect (unmeasured)"
+    assert "k Lz = 6" in c.reason and "compressible_gas.py" in c.reason
+
+    table = [_row(10e3, "waveTransmissive", 0.05, 3.7), _row(10e3, "fixedValue", 0.04, 16.0),
+             _row(40e3, "waveTransmissive", 0.30, 2.0), _row(40e3, "fixedValue", 0.25, 1.5),
+             _row(20e3, "other", 0.0, 1.0)]                # another outlet is not used
+    near10 = dict(paper, frequency=12e3)
+    c = scene.acoustics(near10, he(near10), lam(near10), table=table)
+    assert c.choice == "incompressible: velocity"
+    assert "measured at 10 kHz" in c.reason
+    assert "adequate for the near-wall gas velocity (off by 5% in the first" in c.reason
+    assert "not adequate for the pressure signal" in c.reason
+    assert "3.7 x the compressible" in c.reason and "16 x with a fixed-pressure" in c.reason
+    near40 = dict(paper, frequency=35e3)
+    c = scene.acoustics(near40, he(near40), lam(near40), table=table)
+    assert c.choice == "compressible needed" and "measured at 40 kHz" in c.reason
+    good = [_row(20e3, "waveTransmissive", 0.02, 1.05)]
+    c = scene.acoustics(paper, he(paper), lam(paper), table=good)
+    assert c.choice == "incompressible adequate"
+
+
+def test_report_has_the_acoustics_line(paper):
+    text = scene.report(paper)
+    assert "He " in text and "acoustics" in text
+    base = dict(paper, amplitude=0)                        # no wall motion: no line
+    assert "acoustics" not in scene.report(base)
