@@ -120,8 +120,9 @@ def build(dest: Path | str, model: str, setup: Setup) -> Path:
     params = bed_parameters(setup)
     if model == "incompressible":
         shutil.copytree(BED, dest, ignore=shutil.ignore_patterns("Allrun", "Allclean"))
-        # the cloud stays active (the solver's guards read its collision
-        # model) but holds no parcel: its injector starts from no positions
+        # the cloud stays active, as the solver always runs it, but holds no
+        # parcel: its injector starts from no positions (a build of the
+        # solver on 13 Dec aborted on an inactive cloud's collision model)
         (dest / "constant" / "kinematicCloudPositions").write_text(EMPTY_POSITIONS)
         _write_steps_literal(dest / "system" / "controlDict", params)
     else:
