@@ -15,7 +15,8 @@ the same mesh and the same ultrasonicWallDisplacement wall
   waveTransmissive (system/gasParameters).
 
 Both take the same time step, set by the acoustic Courant number c dt/dx,
-so the difference between them is the gas model alone. ``compare`` gives the
+so the difference between them is the gas model alone (``steps_per_period``
+runs one at a given step instead, e.g. the library's 10 per period). ``compare`` gives the
 incompressible model's error at the wall frequency: complex amplitudes
 (amplitude and phase) of the inlet-outlet pressure difference, the pressure
 and the wall-normal velocity at the near-wall probes and along gasLineX.
