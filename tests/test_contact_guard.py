@@ -69,3 +69,17 @@ def test_limit_is_configurable(case_copy):
     run_app("blockMesh", case)
     with pytest.raises(FoamError):
         run_app("ultrasonicDPMFoam", case)
+
+
+@pytest.mark.parametrize("value", ["0", "-0.3"])
+def test_limit_must_be_positive(case_copy, value):
+    """A limit at or below 0 would stop every run: refused, naming the entry."""
+    case = case_copy("contactGuard")
+    set_parameter(case, "maxDEMRayleighRatio", value)
+    run_app("blockMesh", case)
+    with pytest.raises(FoamError):
+        run_app("ultrasonicDPMFoam", case)
+    text = (case / "log.ultrasonicDPMFoam").read_text()
+    assert "FOAM FATAL IO ERROR" in text
+    assert "Entry 'maxDEMRayleighRatio'" in text and "must be a number above 0" in text
+    assert not any(p.name != "0" and p.name[0].isdigit() for p in case.iterdir())

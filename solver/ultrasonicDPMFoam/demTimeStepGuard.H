@@ -15,6 +15,13 @@
             "maxDEMRayleighRatio",
             0.3
         );
+    if (!(maxRatio > 0))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "Entry 'maxDEMRayleighRatio' = " << maxRatio << " in "
+            << runTime.controlDict().name() << " must be a number above 0"
+            << " (default 0.3)" << exit(FatalIOError);
+    }
 
     scalar dMin = GREAT;
     scalar rhoMax = 0;
