@@ -11,7 +11,8 @@ import math
 import time
 from pathlib import Path
 
-from . import scene
+from . import scene, sweep
+from .foam import ROOT
 from .post import figures
 from .parameters import read_parameters
 from .post.case import CaseAnalysis, analyse
@@ -32,6 +33,12 @@ PAPER = [
 
 PAPER_PARTICLES = 43000
 PAPER_TIME = 0.7
+
+#: The speed-against-error benchmark's tables (tests/benchmarks/speed_error.py)
+SPEED_ERROR = ROOT / "tests" / "benchmarks" / "results"
+SPEED_ERROR_BEDS = ("smoke", "quick")
+SPEED_HEAD = ["knob", "point", "wall (s)", "CPU (s)", "err Δp", "err bed height", "err mean CN",
+              "err P(CN=0)", "err agglomerate size", "largest error"]
 
 
 def _fmt(v) -> str:
@@ -111,7 +118,50 @@ CASE_HEAD = ["case", "f (kHz)", "A (µm)", "gas model", "analysis t (s)", "parti
 COMPARE_HEAD = ["quantity", "paper", "ours", "case", "why ours may differ"]
 
 
-def blocks(cases: list[CaseAnalysis], figs: list[tuple[str, str]], seconds: float) -> list:
+def _err(r: dict, key: str) -> str:
+    return "-" if r["reference"] else _fmt(r[key])
+
+
+def speed_error_blocks(out: Path, results: Path = SPEED_ERROR) -> list:
+    """The speed-against-error tables and Pareto plots, for the beds whose
+    CSV exists; the plot is drawn again from the CSV into the report folder."""
+    bl = []
+    for bed in SPEED_ERROR_BEDS:
+        path = results / f"speed_error_{bed}.csv"
+        if not path.is_file():
+            continue
+        rows = sweep.read_csv(path)
+        if not bl:
+            bl += [("h2", "Speed against error"),
+                   ("p", "Each knob swept alone on the 20 kHz / 20 µm case (packed start, a "
+                    "fluidization span, 2 vibration periods); errors against the finest point "
+                    "of the knob's sweep (the reference row): relative, P(CN=0) absolute. "
+                    f"From {path.parent.relative_to(ROOT)} (tests/benchmarks/speed_error.py). "
+                    "Not available: " + "; ".join(f"{k}: {v}" for k, v in
+                                                  sweep.NOT_AVAILABLE.items()) + ".")]
+        table = []
+        for r in rows:
+            table.append([r["knob"], r["label"] + (" (reference)" if r["reference"] else "")
+                          + (f" [{r['note']}]" if r.get("note") else ""),
+                          f"{r['wall_s']:.1f}", f"{r['cpu_s']:.1f}",
+                          *(_err(r, f"err_{m}") for m in sweep.METRICS), _err(r, "error")])
+        png = f"speed_error_{bed}.png"
+        sweep.pareto_plot(rows, out / png, f"{bed} bed: solver CPU time against the largest error")
+        bl.append(("h3", f"{bed} bed"))
+        md = path.with_suffix(".md")
+        if md.is_file():
+            # the benchmark's own description of the bed it ran (its first paragraph)
+            paras = [s for s in md.read_text().split("\n\n") if s and not s.startswith("#")]
+            if paras:
+                bl.append(("p", paras[0].strip()))
+        bl += [("table", SPEED_HEAD, table),
+               ("img", png, f"{bed} bed: solver CPU time against the largest error "
+                "(dashed: Pareto front)")]
+    return bl
+
+
+def blocks(cases: list[CaseAnalysis], figs: list[tuple[str, str]], seconds: float,
+           extra: list | None = None) -> list:
     out = [("h1", "fbald report: ultrasonic-vibration-assisted fluidized bed"),
            ("p", f"{len(cases)} cases: " + ", ".join(a.name for a in cases) + ". "
             "Statistics at each case's latest written time; profiles along x over the vibrating "
@@ -129,7 +179,7 @@ def blocks(cases: list[CaseAnalysis], figs: list[tuple[str, str]], seconds: floa
     for name, caption in figs:
         out.append(("h3", caption))
         out.append(("img", name, caption))
-    return out
+    return out + (extra or [])
 
 
 def markdown(bl) -> str:
@@ -191,7 +241,7 @@ def write_report(case_dirs, out, progress=print) -> Path:
             cases.append(a)
     progress(f"fbald report: figures -> {out}")
     figs = figures.write_all(cases, out)
-    bl = blocks(cases, figs, time.perf_counter() - t0)
+    bl = blocks(cases, figs, time.perf_counter() - t0, speed_error_blocks(out))
     (out / "report.md").write_text(markdown(bl))
     (out / "report.html").write_text(html_page(bl))
     return out / "report.md"
