@@ -36,7 +36,7 @@ PAPER_TIME = 0.7
 
 #: The speed-against-error benchmark's tables (tests/benchmarks/speed_error.py)
 SPEED_ERROR = ROOT / "tests" / "benchmarks" / "results"
-SPEED_ERROR_BEDS = ("smoke", "quick")
+SPEED_ERROR_BEDS = ("smoke", "quick", "quick_depth0.2mm")
 SPEED_HEAD = ["knob", "point", "wall (s)", "CPU (s)", "err Δp", "err bed height", "err mean CN",
               "err P(CN=0)", "err agglomerate size", "largest error"]
 

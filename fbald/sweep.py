@@ -338,20 +338,21 @@ def pareto_plot(rows: list[dict], path: Path, title: str) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7.5, 5))
+    fig, ax = plt.subplots(figsize=(10, 5))
+    marks = "osD^v<>pPX*h"
     floor = 1e-4
     knobs = list(dict.fromkeys(r["knob"] for r in rows))
     for r in rows:
         if r["knob"] == NOISE and not r["reference"] and math.isfinite(r["error"]):
             ax.axhline(r["error"], color="0.3", ls=":", lw=1,
                        label=f"{r['label']} against seed 1 (sample noise)")
-    for knob in knobs:
+    for k, knob in enumerate(knobs):
         sub = [r for r in rows if r["knob"] == knob and not r["reference"]
                and math.isfinite(r["error"]) and knob != NOISE]
         if not sub:
             continue
         ax.scatter([r["cpu_s"] for r in sub], [max(r["error"], floor) for r in sub],
-                   label=knob, s=30)
+                   label=knob, s=30, marker=marks[k % len(marks)])
         for r in sub:
             ax.annotate(str(r["value"]), (r["cpu_s"], max(r["error"], floor)), fontsize=7,
                         xytext=(3, 3), textcoords="offset points")
@@ -364,7 +365,7 @@ def pareto_plot(rows: list[dict], path: Path, title: str) -> Path:
     ax.set_xlabel("solver CPU time (s)")
     ax.set_ylabel("largest error against the sweep's finest run")
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     ax.grid(True, which="both", lw=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
