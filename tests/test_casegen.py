@@ -109,7 +109,8 @@ def test_no_clobbering_without_force(tmp_path):
     assert read_parameters(case)["packingSeed"] == 2
     generate("quick", only=["base"], force=True, cases_dir=tmp_path)
     assert read_parameters(case)["packingSeed"] == 1
-    assert read_parameters(case)["nParticles"] == 2000
+    quick = casegen.load_library()["fidelity"]["quick"]
+    assert read_parameters(case)["nParticles"] == quick["nParticles"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["base"]   # no temporary folders
 
 
