@@ -23,6 +23,11 @@ class DecompositionError(ValueError):
 
 def cells(p: dict) -> tuple[int, int, int]:
     """The case's blockMesh cell counts (nx, ny, nz)."""
+    missing = [k for k in ("nx", "ny", "nzVibrating", "nzAbove") if k not in p]
+    if missing:
+        raise DecompositionError(f"system/caseParameters has no {', '.join(missing)}: "
+                                 f"the ranks are laid out from the cell counts of the template's "
+                                 f"parameters")
     return int(p["nx"]), int(p["ny"]), int(p["nzVibrating"]) + int(p["nzAbove"])
 
 
