@@ -389,8 +389,7 @@ def run_sweep(bed: str, scratch: Path, selected: list[Point], progress=print,
         if key in stored and key not in done:
             done[key] = stored[key]
             progress(f"[{i}/{len(selected)}] {bed} {pt.knob}: {pt.label} (cached)")
-            continue
-        if key not in done:
+        elif key not in done:
             folder = scratch / f"{bed}_{len(done):02d}"
             make_case(folder, bed, pt)
             progress(f"[{i}/{len(selected)}] {bed} {pt.knob}: {pt.label} ...")
