@@ -23,10 +23,17 @@ Method
     ("settled", more steps) shows the rate with list rebuilds included as
     the bed settles.
 
+    Sub-cycled: the same bed with a step of 1e-6 s and ten DEM sub-cycles of
+    1e-7 s (rayleighFraction 0.0174), as a coupled run sub-cycles: stock
+    pairCollision and binnedCollision in upstream's cloud, which tracks every
+    parcel through the mesh at every sub-cycle, and binnedCollision with
+    Cartesian sub-cycles (cartesianSubCycles yes), one track a step.
+
     Coupled: ultrasonicDPMFoam on tests/cases/contactGuard turned into the
     same box and mesh (static mesh, gas at rest in a closed box with a top
     outlet, two-way coupled cloud, fluid step 5e-6 s as the paper), the bed
-    injected at the lattice positions at rest. The DEM step is the
+    injected at the lattice positions at rest, with and without Cartesian
+    sub-cycles. The DEM step is the
     solver's: its guard line gives the collision sub-cycles of each fluid
     step, particle-steps = particles x sum of sub-cycles; the loop time
     subtracts a one-fluid-step run as above.
@@ -55,28 +62,41 @@ sys.path.insert(0, str(ROOT / "tests"))
 from fbald.foam import foam_command, run_app  # noqa: E402
 from fbald.packing import lattice_bed, write_positions  # noqa: E402
 from contact_tools import bed_case, set_collision_model, set_end_time  # noqa: E402
+from test_cartesian_subcycles import set_solution  # noqa: E402
 
 BOX = (3e-3, 4e-4, 20e-3)
 CELLS = (15, 2, 100)
 DT = 1e-7
 # LIGGGHTS 3.8, Hertz-Mindlin + rolling friction, one core (issue 5)
 LIGGGHTS = {5000: 4.4e6, 20000: 3.6e6}
-# (engine, label, particles, steps)
+# (engine, label, particles, DEM steps, sub-cycles per step, Cartesian)
 RUNS = [
-    ("pairCollision", "same steps", 5000, 200),
-    ("binnedCollision", "same steps", 5000, 200),
-    ("binnedCollision", "settled", 5000, 3000),
-    ("pairCollision", "same steps", 20000, 60),
-    ("binnedCollision", "same steps", 20000, 60),
-    ("binnedCollision", "settled", 20000, 800),
+    ("pairCollision", "same steps", 5000, 200, 1, False),
+    ("binnedCollision", "same steps", 5000, 200, 1, False),
+    ("binnedCollision", "settled", 5000, 3000, 1, False),
+    ("pairCollision", "same steps", 20000, 60, 1, False),
+    ("binnedCollision", "same steps", 20000, 60, 1, False),
+    ("binnedCollision", "settled", 20000, 800, 1, False),
+    # ten DEM sub-cycles a step, as in a coupled run: upstream's cloud tracks
+    # every parcel at every sub-cycle, the Cartesian cloud once a step
+    ("pairCollision", "10 sub-cycles", 5000, 200, 10, False),
+    ("binnedCollision", "10 sub-cycles", 5000, 400, 10, False),
+    ("binnedCollision", "10 sub-cycles, Cartesian", 5000, 400, 10, True),
+    ("pairCollision", "10 sub-cycles", 20000, 60, 10, False),
+    ("binnedCollision", "10 sub-cycles", 20000, 100, 10, False),
+    ("binnedCollision", "10 sub-cycles, Cartesian", 20000, 100, 10, True),
 ]
-# coupled: (engine, particles, fluid steps)
+# coupled: (engine, particles, fluid steps, Cartesian)
 COUPLED = [
-    ("pairCollision", 5000, 8),
-    ("binnedCollision", 5000, 60),
-    ("pairCollision", 20000, 3),
-    ("binnedCollision", 20000, 20),
+    ("pairCollision", 5000, 8, False),
+    ("binnedCollision", 5000, 60, False),
+    ("binnedCollision", 5000, 60, True),
+    ("pairCollision", 20000, 3, False),
+    ("binnedCollision", 20000, 20, False),
+    ("binnedCollision", 20000, 20, True),
 ]
+# DEM step of the sub-cycled runs: 1e-7 s = 0.0174 x the Rayleigh time
+RAYLEIGH_FRACTION_10 = 0.0174
 FLUID_DT = 5e-6
 
 
@@ -130,10 +150,10 @@ def coupled_run(case: Path, steps: int) -> tuple[float, float, int]:
     return wall, int(rss.group(1)) / 1024, subcycles
 
 
-def timed_run(case: Path, steps: int) -> tuple[float, float, int]:
-    """Run contactDriver for `steps` steps; wall time (s), peak RSS (MiB),
-    list builds (binnedCollision's debug lines)."""
-    set_end_time(case, steps * DT)
+def timed_run(case: Path, steps: int, dt: float = DT) -> tuple[float, float, int]:
+    """Run contactDriver for `steps` steps of dt; wall time (s), peak RSS
+    (MiB), list builds (binnedCollision's debug lines)."""
+    set_end_time(case, steps * dt)
     for t in case.glob("[0-9]*"):
         if t.name != "0":
             shutil.rmtree(t)
@@ -157,40 +177,54 @@ def main(argv=None) -> int:
     ap.add_argument("--scale", type=float, default=1.0,
                     help="multiply every step count (a quick look: 0.1)")
     args = ap.parse_args(argv)
-    runs = [(e, l, n, max(2, int(s * args.scale))) for e, l, n, s in RUNS]
+    runs = [(e, l, n, max(2 * k, int(s * args.scale) // k * k), k, c)
+            for e, l, n, s, k, c in RUNS]
     rows = []
     t_start = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         cases = {}
-        for engine, label, n, steps in runs:
-            if n not in cases:
-                cases[n] = bed_case(
-                    Path(tmp) / f"bed_{n}", n, BOX, CELLS,
-                    dict(deltaT=DT, endTime=DT, pairModel="pairHertzMindlinJKR"))
-            case = cases[n]
+        for engine, label, n, steps, sub, cartesian in runs:
+            key = (n, sub, cartesian)
+            if key not in cases:
+                dt = DT * sub
+                case = bed_case(
+                    Path(tmp) / f"bed_{n}_{sub}_{int(cartesian)}", n, BOX, CELLS,
+                    dict(deltaT=dt, endTime=dt, pairModel="pairHertzMindlinJKR"))
+                if sub > 1:
+                    kc = case / "constant" / "kinematicCloudProperties"
+                    kc.write_text(re.sub(r"rayleighFraction\s+[^;]+;",
+                                         f"rayleighFraction {RAYLEIGH_FRACTION_10};",
+                                         kc.read_text()))
+                if cartesian:
+                    set_solution(case, "cartesianSubCycles yes;")
+                cases[key] = case
+            case = cases[key]
             set_collision_model(case, engine, debug=(engine == "binnedCollision"))
             loops, rss, builds = [], [], 0
             for _ in range(args.repeats):
-                full, mem, builds = timed_run(case, steps)
-                startup, _, _ = timed_run(case, 1)
+                full, mem, builds = timed_run(case, steps // sub, DT * sub)
+                startup, _, _ = timed_run(case, 1, DT * sub)
                 loops.append(full - startup)
                 rss.append(mem)
-                print(f"{engine:15s} {label:10s} n={n:6d} steps={steps:5d}:"
+                print(f"{engine:15s} {label:26s} n={n:6d} steps={steps:5d}:"
                       f" run {full:.2f} s, start-up {startup:.2f} s,"
                       f" peak {mem:.0f} MiB, {builds} list builds", flush=True)
             med = statistics.median(loops)
             rows.append(dict(engine=engine, label=label, particles=n, steps=steps,
                              loops=[round(v, 3) for v in loops], median_s=med,
-                             rate=n * (steps - 1) / med, peak_MiB=max(rss),
-                             builds=builds))
+                             rate=n * (steps - sub) / med, peak_MiB=max(rss),
+                             builds=builds, family=f"DEM x{sub}"))
     if args.coupled:
         with tempfile.TemporaryDirectory() as tmp:
             cases = {}
-            for engine, n, steps in COUPLED:
+            for engine, n, steps, cartesian in COUPLED:
                 steps = max(2, int(steps * args.scale))
-                if n not in cases:
-                    cases[n] = coupled_case(Path(tmp) / f"coupled_{n}", n)
-                case = cases[n]
+                key = (n, cartesian)
+                if key not in cases:
+                    cases[key] = coupled_case(Path(tmp) / f"coupled_{n}_{int(cartesian)}", n)
+                    if cartesian:
+                        set_solution(cases[key], "cartesianSubCycles yes;")
+                case = cases[key]
                 set_collision_model(case, engine)
                 loops, rss = [], []
                 for _ in range(args.repeats):
@@ -202,7 +236,9 @@ def main(argv=None) -> int:
                           f" run {full:.2f} s, start-up {startup:.2f} s,"
                           f" {sub_full} sub-cycles, peak {mem:.0f} MiB", flush=True)
                 med = statistics.median(loops)
-                rows.append(dict(engine=engine, label="coupled", particles=n,
+                rows.append(dict(engine=engine,
+                                 label="coupled, Cartesian" if cartesian else "coupled",
+                                 particles=n, family="coupled",
                                  steps=sub_full - sub_one,
                                  loops=[round(v, 3) for v in loops], median_s=med,
                                  rate=n * (sub_full - sub_one) / med,
@@ -210,7 +246,7 @@ def main(argv=None) -> int:
     for r in rows:
         stock = next(s for s in rows if s["engine"] == "pairCollision"
                      and s["particles"] == r["particles"]
-                     and (s["label"] == "coupled") == (r["label"] == "coupled"))
+                     and s["family"] == r["family"])
         r["speedup"] = r["rate"] / stock["rate"]
         r["vs_liggghts"] = r["rate"] / LIGGGHTS[r["particles"]]
     out = HERE / "results"
@@ -231,7 +267,7 @@ def main(argv=None) -> int:
     for r in rows:
         md.append(f"| {r['engine']} | {r['label']} | {r['particles']} | {r['steps']} |"
                   f" {r['median_s']:.3f} | {r['rate']:.3g} | {r['peak_MiB']:.0f} |"
-                  f" {r['builds'] if r['engine'] == 'binnedCollision' and r['label'] != 'coupled' else '-'} |"
+                  f" {r['builds'] if r['engine'] == 'binnedCollision' and r['family'] != 'coupled' else '-'} |"
                   f" {r['speedup']:.1f} | {r['vs_liggghts']:.3f} |")
     md.append("")
     md.append("LIGGGHTS 3.8 (issue 5, Hertz-Mindlin + rolling, one core): "
