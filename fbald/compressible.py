@@ -125,7 +125,6 @@ def build(dest: Path | str, model: str, setup: Setup) -> Path:
         # parcel: its injector starts from no positions (a build of the
         # solver on 13 Dec aborted on an inactive cloud's collision model)
         (dest / "constant" / "kinematicCloudPositions").write_text(EMPTY_POSITIONS)
-        _write_steps_literal(dest / "system" / "controlDict", params)
     else:
         shutil.copytree(GAS, dest)
         for rel in SHARED:
@@ -151,20 +150,6 @@ EMPTY_POSITIONS = """FoamFile
 (
 )
 """
-
-EVAL_STEPS = "#eval{ floor($writeInterval/$deltaT + 0.5) }"
-
-
-def _write_steps_literal(control: Path, params: dict) -> None:
-    """Put the bed controlDict's write step count in as a number: v1912's
-    #eval reads a substituted value below 1e-6 (the acoustic step, ~1e-7 s)
-    as 0, since it prints it with six decimals."""
-    text = control.read_text()
-    if EVAL_STEPS not in text:
-        raise RuntimeError(f"{control}: no '{EVAL_STEPS}' to replace")
-    steps = round(params["writeInterval"] / params["deltaT"])
-    control.write_text(text.replace(EVAL_STEPS, str(steps), 1))
-
 
 def solver_of(case: Path) -> str:
     return "rhoPimpleFoam" if (case / "constant" / "thermophysicalProperties").exists() \

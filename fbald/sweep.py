@@ -207,12 +207,6 @@ def make_case(folder: Path, bed: str, point: Point) -> Path:
     p = bed_parameters(bed, point.params)
     base = parse(folder / PARAMETERS)
     write_parameters(folder / PARAMETERS, {k: v for k, v in p.items() if base.get(k) != v})
-    # The template's '#eval{ floor($writeInterval/$deltaT + 0.5) }' sees
-    # $deltaT printed with 6 decimals (1.25e-6 -> 1e-06, 2.5e-6 -> 3e-06 in
-    # OpenFOAM v1912), so below 5e-6 s the run would not write its end:
-    # the step count is written here instead
-    _edit(folder / CONTROL, "writeInterval   #eval{ floor($writeInterval/$deltaT + 0.5) };",
-          f"writeInterval   {int(round(p['writeInterval'] / p['deltaT']))};")
     if p["rayleighFraction"] > 0.3:
         # the solver's guard stops above 0.3 t_R by default
         _edit(folder / CONTROL, "adjustTimeStep  no;",

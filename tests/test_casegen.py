@@ -130,3 +130,23 @@ def test_atomic_write(tmp_path, monkeypatch):
         generate("quick", only=["base"], force=True, cases_dir=tmp_path)
     assert snapshot(tmp_path / "base") == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["base"]
+
+
+@pytest.mark.parametrize("deltaT", [2.5e-6, 6.25e-7])
+def test_template_writes_every_write_interval_at_a_small_step(tmp_path, deltaT):
+    """The template counts its write interval in steps with #eval. v1912
+    prints a plain $deltaT there with six decimals (2.5e-6 as 3e-06, 6.25e-7
+    as 1e-06), so the 40 kHz case wrote every 83 steps instead of 100 and
+    missed its end; the template's $[deltaT] keeps the value. Expected: the
+    written times are the multiples of writeInterval = 8 steps up to the end,
+    16 steps (the step count is the input, not the code's output)."""
+    from fbald.parameters import set_parameters
+    from fbald.run import run_case
+    from fbald.post.readers import times
+    generate("smoke", only=["base"], cases_dir=tmp_path)
+    case = tmp_path / "base"
+    set_parameters(case, nParticles=10, deltaT=deltaT, endTime=16 * deltaT,
+                   writeInterval=8 * deltaT)
+    run_case(case, progress=False)
+    written = [float(t) for t in times(case) if float(t) > 0]
+    assert written == pytest.approx([8 * deltaT, 16 * deltaT], rel=1e-9)
