@@ -64,8 +64,6 @@ NOISE = "noise"
 CLOUD = Path("constant") / "kinematicCloudProperties"
 CONTROL = Path("system") / "controlDict"
 NOT_AVAILABLE = {
-    "slip-corrected drag": "no slip-corrected (Cunningham) drag model in fbald or OpenFOAM "
-                           "v1912's lagrangian library; not run",
     "coupling interval": "OpenFOAM v1912 reads calcFrequency only for steady-state tracking: a "
                          "transient run evolves the cloud every fluid step, so the coupling "
                          "interval is the fluid step (sweep stepsPerPeriod); coupled on/off "
@@ -146,6 +144,11 @@ def points(bed: str, reduced: bool = False) -> list[Point]:
             out.append(Point("particles", f"{n} particles (depth x{k:g})", n,
                              {"nParticles": n, "Ly": k * base["Ly"], "ny": ny},
                              reference=k == 2))
+    # slip: the paper's gas has Kn = 0.255, Cc = 1.67 (ErgunWenYuSlipDrag);
+    # the fuller model is the reference
+    out.append(Point("drag", "Ergun-Wen-Yu over the Cunningham factor", "slip",
+                     edits=("slip_drag",), reference=True))
+    out.append(Point("drag", "Ergun-Wen-Yu, continuum (default)", "continuum"))
     out.append(Point("coupling", "two-way coupling", "two-way", reference=True))
     out.append(Point("coupling", "one-way (coupled false)", "one-way", edits=("one_way",)))
     out.append(Point("models", "k-epsilon + pressure-gradient force", "RAS+pg",
@@ -219,6 +222,14 @@ def make_case(folder: Path, bed: str, point: Point) -> Path:
             new = re.sub(r"\n\s*pressureGradient\s*\{[^}]*\}", "", text, count=1)
             if new == text:
                 raise RuntimeError(f"{folder / CLOUD}: no pressureGradient block")
+            (folder / CLOUD).write_text(new)
+        elif e == "slip_drag":
+            text = (folder / CLOUD).read_text()
+            new, n = re.subn(r"ErgunWenYuDrag\s*\{\s*alphac\s+alpha\.gas;\s*\}",
+                             "ErgunWenYuSlipDrag { alphac alpha.gas; gasConstant 296.8;"
+                             " temperature $TGas; }", text)
+            if n != 1:
+                raise RuntimeError(f"{folder / CLOUD}: {n} ErgunWenYuDrag blocks, not 1")
             (folder / CLOUD).write_text(new)
         elif e.startswith("resolution:"):
             text = (folder / CLOUD).read_text()
