@@ -80,7 +80,8 @@ def why_different(a: CaseAnalysis | None, key: str) -> str:
         reasons.append("near-wall mesh " + ch["near-wall mesh"].choice)
     if "drag" in ch and key in ("steady_dp", "mean_speed", "max_speed_x"):
         reasons.append(ch["drag"].choice + f" (Cc = {scene.numbers(p)[0]['Cc'].value:.2f}); "
-                       "the stock drag has none")
+                       "the template's continuum drag, as the paper's, has none"
+                       " (ErgunWenYuSlipDrag adds it)")
     return "; ".join(reasons)
 
 

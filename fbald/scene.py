@@ -127,8 +127,9 @@ def choices(p: dict) -> list[Choice]:
                       f"Kn = {n['Kn'].value:.2g}, Cc = {cc:.3g}: continuum drag overestimates the "
                       f"gas force {cc:.2f} times; terminal velocity {x['v_t']*100:.2g} cm/s "
                       f"(Stokes), {x['v_t_slip']*100:.2g} cm/s with slip, against "
-                      f"Uinlet {p['Uinlet']*100:.3g} cm/s. The stock Ergun-WenYu drag has no "
-                      "slip correction"))
+                      f"Uinlet {p['Uinlet']*100:.3g} cm/s. The template's continuum "
+                      "Ergun-WenYu drag (as the paper's) has no slip correction; "
+                      "ErgunWenYuSlipDrag in particleForces divides it by Cc"))
     if vib:
         r = n["delta/dx"].value
         out.append(Choice("near-wall mesh", "resolved" if r >= 2 else "under-resolved",

@@ -32,8 +32,8 @@ What OpenFOAM v1912 does not offer is said here, not faked:
   step, so the coupling interval is the fluid step (the steps-per-period
   sweep). The nearest real knob is the ``coupled`` flag: one-way (the gas
   does not feel the particles) against two-way coupling;
-- slip-corrected drag: the project has only the stock drag models (no
-  Cunningham correction); it is listed as not available, not run.
+- slip-corrected drag: ErgunWenYuSlipDrag (libfbaldSlipDrag) against the
+  template's continuum Ergun-WenYu drag, the slip run the reference.
 """
 from __future__ import annotations
 
