@@ -104,6 +104,11 @@
     label nNonFinite = 0;
     scalar Umax = 0;
     vector xFastest = Zero;
+
+    // Positions from the geometry the parcels were tracked on: a moving-mesh
+    // evaluation rebuilds two cell centres per parcel (particleTracking)
+    const bool meshWasMoving =
+        mesh.moving(!frozenMeshTracking && mesh.moving());
     for (const auto& p : kinematicCloud)
     {
         if (!finite(p.U()) || !finite(p.position()))
@@ -118,6 +123,7 @@
             xFastest = p.position();
         }
     }
+    mesh.moving(meshWasMoving);
     reduce(nNonFinite, sumOp<label>());
 
     // Where the fastest parcel is: from the rank(s) that hold it
