@@ -88,6 +88,8 @@ def test_pressure_drop_balances_bed_weight(smoke):
     i1 = min(i1, len(hist) - 1)
     dPdt = (hist.Pz.iloc[i1] - hist.Pz.iloc[i0]) / (hist.time.iloc[i1] - hist.time.iloc[i0])
 
+    print(f"bed dp {dp_bed:.5f} Pa: {dp_bed / (weight / area) - 1:+.2%} from W/A,"
+          f" {dp_bed / ((weight + dPdt) / area) - 1:+.2%} from (W + dP/dt)/A")
     assert dp_bed == pytest.approx(weight / area, rel=0.10)
     assert dp_bed == pytest.approx((weight + dPdt) / area, rel=0.05)
 
