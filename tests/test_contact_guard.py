@@ -81,5 +81,5 @@ def test_limit_must_be_positive(case_copy, value):
         run_app("ultrasonicDPMFoam", case)
     text = (case / "log.ultrasonicDPMFoam").read_text()
     assert "FOAM FATAL IO ERROR" in text
-    assert "Entry 'maxDEMRayleighRatio'" in text and "must be a number above 0" in text
+    assert "Entry 'maxDEMRayleighRatio'" in text and "is outside (0, " in text
     assert not any(p.name != "0" and p.name[0].isdigit() for p in case.iterdir())

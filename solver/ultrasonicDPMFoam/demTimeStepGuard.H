@@ -10,19 +10,11 @@
 // resting cohesive contacts need the Rayleigh bound as well.
 {
     const scalar maxRatio =
-        runTime.controlDict().lookupOrDefault<scalar>
+        contactCoeffs::readBoundedOrDefault
         (
-            "maxDEMRayleighRatio",
-            0.3
+            runTime.controlDict(), "maxDEMRayleighRatio", 0.3,
+            0, false, VGREAT, true
         );
-    if (!(maxRatio > 0))
-    {
-        FatalIOErrorInFunction(runTime.controlDict())
-            << "Entry 'maxDEMRayleighRatio' = " << maxRatio << " in "
-            << runTime.controlDict().name() << " must be a number above 0"
-            << " (default 0.3)" << exit(FatalIOError);
-    }
-
     scalar dMin = GREAT;
     scalar rhoMax = 0;
     for (const auto& p : kinematicCloud)

@@ -33,6 +33,7 @@ Usage
 #include "CorrectPhi.H"
 #include "basicCartesianCollidingCloud.H"
 #include "JKRContactLaw.H"
+#include "contactCoeffs.H"
 #include "ultrasonicWallDisplacementPointPatchVectorField.H"
 
 // Upstream's createFields.H names the cloud type through this macro: the

@@ -5,28 +5,9 @@
 #include "ErgunWenYuSlipDragForce.H"
 #include "mathematicalConstants.H"
 #include "volFields.H"
+#include "contactCoeffs.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-namespace Foam
-{
-namespace slipDragDetail
-{
-    // A positive entry of the force's dictionary, or a FatalIOError naming it
-    inline scalar positiveEntry(const dictionary& dict, const word& key)
-    {
-        const scalar value = dict.get<scalar>(key);
-        if (!(value > 0))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry '" << key << "' = " << value << " in "
-                << dict.name() << " must be above 0" << exit(FatalIOError);
-        }
-        return value;
-    }
-}
-}
-
 
 template<class CloudType>
 Foam::ErgunWenYuSlipDragForce<CloudType>::ErgunWenYuSlipDragForce
@@ -51,8 +32,14 @@ Foam::ErgunWenYuSlipDragForce<CloudType>::ErgunWenYuSlipDragForce
             constant::mathematical::pi
            /(
                 2
-               *slipDragDetail::positiveEntry(this->coeffs(), "gasConstant")
-               *slipDragDetail::positiveEntry(this->coeffs(), "temperature")
+               *contactCoeffs::readBounded
+                (
+                    this->coeffs(), "gasConstant", 0, false, VGREAT, true
+                )
+               *contactCoeffs::readBounded
+                (
+                    this->coeffs(), "temperature", 0, false, VGREAT, true
+                )
             )
         )
     )
