@@ -258,6 +258,16 @@ def set_end_time(case: Path, end_time: float):
     cp.write_text(text)
 
 
+def set_solution(case, entry):
+    """Add an entry (e.g. 'cartesianSubCycles yes;') to the cloud's solution
+    dictionary in constant/kinematicCloudProperties."""
+    kc = case / "constant" / "kinematicCloudProperties"
+    text = kc.read_text()
+    text, n = re.subn(r"(solution\s*\{)", rf"\1\n    {entry}", text, count=1)
+    assert n == 1
+    kc.write_text(text)
+
+
 def set_control(case, **entries):
     """Set existing top-level controlDict entries (each must occur once)."""
     cd = case / "system" / "controlDict"

@@ -16,7 +16,7 @@ import re
 import numpy as np
 import pytest
 
-from contact_tools import D, bed_case, parse_rows, set_collision_model
+from contact_tools import D, bed_case, parse_rows, set_collision_model, set_solution
 from fbald.foam import FoamError, run_app
 from test_contact_engine import compare
 
@@ -24,14 +24,6 @@ BOX = (3e-3, 4e-4, 1e-3)
 CELLS = (30, 4, 10)
 DT = 1e-6                # fluid step
 RAYLEIGH_FRACTION = 0.015  # 0.015 x 5.75e-6 s: 12 DEM sub-cycles a step
-
-
-def set_solution(case, entry):
-    kc = case / "constant" / "kinematicCloudProperties"
-    text = kc.read_text()
-    text, n = re.subn(r"(solution\s*\{)", rf"\1\n    {entry}", text, count=1)
-    assert n == 1
-    kc.write_text(text)
 
 
 def bed(tmp_path, name, n, steps):

@@ -61,8 +61,8 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from fbald.foam import foam_command, run_app  # noqa: E402
 from fbald.packing import lattice_bed, write_positions  # noqa: E402
-from contact_tools import bed_case, set_collision_model, set_end_time  # noqa: E402
-from test_cartesian_subcycles import set_solution  # noqa: E402
+from contact_tools import (bed_case, set_collision_model, set_end_time,  # noqa: E402
+                           set_solution)
 
 BOX = (3e-3, 4e-4, 20e-3)
 CELLS = (15, 2, 100)

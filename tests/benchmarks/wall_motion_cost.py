@@ -48,7 +48,9 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))
 
+from contact_tools import set_control  # noqa: E402
 from fbald.foam import foam_command, run_app  # noqa: E402
 from fbald.parameters import set_parameters  # noqa: E402
 
@@ -80,10 +82,7 @@ def make_case(root: Path, name: str, steps: int, params: dict,
     shutil.copytree(TEMPLATE, case)
     set_parameters(case, frequency=20e3, vibrationStart=0, deltaT=DT,
                    endTime=steps * DT, writeInterval=steps * DT, **params)
-    control = case / "system" / "controlDict"
-    text = control.read_text()
-    control.write_text(re.sub(r"^particleTracking\s+\w+;", f"particleTracking {tracking};",
-                              text, count=1, flags=re.M))
+    set_control(case, particleTracking=tracking)
     run_app("blockMesh", case)
     run_app("fbald", case, "packing", ".")
     return case
