@@ -9,7 +9,8 @@ Group
 
 Description
     Point displacement of an ultrasonically vibrating wall, for a motion
-    solver (displacementLaplacian) of a dynamicMotionSolverFvMesh.
+    solver (ultrasonicWallMotion or displacementLaplacian) of a
+    dynamicMotionSolverFvMesh.
 
     The wall moves as a rigid plate along a fixed unit direction d
     (the paper's section 2.3):
@@ -71,6 +72,7 @@ SourceFiles
 #define ultrasonicWallDisplacementPointPatchVectorField_H
 
 #include "fixedValuePointPatchField.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -216,6 +218,19 @@ public:
             vector velocityVector(const scalar t) const
             {
                 return velocity(t)*direction_;
+            }
+
+            //- Upper bound of |ds/dt| at any time: 2 pi f A, and with the
+            //  sin^2 ramp r over N cycles A (dr/dt + 2 pi f) <= 2 pi f A
+            //  (1 + 1/(4N))
+            scalar speedBound() const
+            {
+                const scalar omegaA =
+                    constant::mathematical::twoPi*frequency_*amplitude_;
+                return
+                    rampCycles_ > 0
+                  ? omegaA*(1 + 0.25/rampCycles_)
+                  : omegaA;
             }
 
             //- Time whose displacement s(meshTime) d the patch values hold:

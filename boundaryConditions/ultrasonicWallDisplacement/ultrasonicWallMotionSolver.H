@@ -1,0 +1,158 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+-------------------------------------------------------------------------------
+Class
+    Foam::ultrasonicWallMotionSolver
+
+Group
+    fbald motion solvers
+
+Description
+    Mesh motion of ultrasonically vibrating walls by superposition of
+    displacement shapes solved once, instead of a Laplace solve per step.
+
+    displacementLaplacian with uniform diffusivity solves a linear problem
+    whose only non-zero drive is the vibrating walls' s_k(t) d_k (the
+    ultrasonicWallDisplacement patches of pointDisplacement); every other
+    condition is homogeneous (fixedValue 0, slip, constraint types). Its
+    solution is therefore
+
+        D(x, t) = sum_k s_k(t) S_k(x)
+
+    with S_k the Laplace solution (cell-centred, interpolated to the points)
+    for the unit displacement d_k on wall k and zero drive elsewhere. The
+    shapes S_k are solved once, at the first solve(), with the same
+    discretisation as displacementLaplacian: fvm::laplacian on a cell field
+    whose fixedValue patches are cellMotion, the solver controls of
+    cellDisplacement in fvSolution, the laplacian scheme
+    laplacian(diffusivity,cellDisplacement), and volPointInterpolation to
+    the points. Each step then sets the points to points0 + D(x, t).
+
+    The shapes are solved on the mesh of the first solve (points0 at the
+    start of a run, the moved mesh on a restart during the vibration);
+    displacementLaplacian solves on the mesh of each step. The two differ by
+    O(A^2/h) for amplitude A and wall-cell size h; the vibrating patches'
+    points are at points0 + s(t) d in both, exactly.
+
+    The run stops with a FatalIOError where the premise fails: no
+    ultrasonicWallDisplacement patch, a non-zero value on another fixedValue
+    patch (checked at construction and every step, for time-varying
+    conditions), or a condition that is not known to be linear and
+    homogeneous (allowed: fixedValue types at zero, slip, fixedNormalSlip,
+    zeroGradient and constraint types).
+
+Usage
+    In constant/dynamicMeshDict:
+    \verbatim
+    dynamicFvMesh       dynamicMotionSolverFvMesh;
+    motionSolverLibs    ("libfbaldUltrasonicWall.so");
+    motionSolver        ultrasonicWallMotion;
+    \endverbatim
+
+    and in system/fvSolution a solver entry matching cellDisplacement, e.g.
+    \verbatim
+    "cellDisplacement.*"
+    {
+        solver          PCG;
+        preconditioner  DIC;
+        tolerance       1e-12;
+        relTol          0;
+    }
+    \endverbatim
+
+SourceFiles
+    ultrasonicWallMotionSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ultrasonicWallMotionSolver_H
+#define ultrasonicWallMotionSolver_H
+
+#include "displacementMotionSolver.H"
+#include "fvMotionSolver.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class ultrasonicWallDisplacementPointPatchVectorField;
+
+/*---------------------------------------------------------------------------*\
+                 Class ultrasonicWallMotionSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+class ultrasonicWallMotionSolver
+:
+    public displacementMotionSolver,
+    public fvMotionSolver
+{
+    // Private data
+
+        //- Patches of pointDisplacement with ultrasonicWallDisplacement
+        labelList wallPatches_;
+
+        //- Point displacement per unit wall displacement, one per wall
+        //  (empty until the first solve, and again after a topology change)
+        List<vectorField> shapes_;
+
+
+    // Private Member Functions
+
+        //- The condition of the k-th vibrating wall
+        const ultrasonicWallDisplacementPointPatchVectorField& wall
+        (
+            const label k
+        ) const;
+
+        //- Stop where the superposition premise fails
+        void checkConditions() const;
+
+        //- Solve the Laplace problem once per vibrating wall
+        void calcShapes();
+
+        //- No copy construct
+        ultrasonicWallMotionSolver(const ultrasonicWallMotionSolver&) = delete;
+
+        //- No copy assignment
+        void operator=(const ultrasonicWallMotionSolver&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("ultrasonicWallMotion");
+
+
+    // Constructors
+
+        //- Construct from polyMesh and dynamicMeshDict
+        ultrasonicWallMotionSolver(const polyMesh&, const IOdictionary&);
+
+
+    //- Destructor
+    virtual ~ultrasonicWallMotionSolver() = default;
+
+
+    // Member Functions
+
+        //- Points0 plus the displacement, 2-D corrected
+        virtual tmp<pointField> curPoints() const;
+
+        //- Set the displacement to sum_k s_k(t) shape_k at the current time
+        virtual void solve();
+
+        //- Map points0 and drop the shapes (solved again on the new mesh)
+        virtual void updateMesh(const mapPolyMesh&);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
