@@ -9,10 +9,13 @@ law, m x'' = kN d^b - etaN (x' - w'), kN = 4/3 sqrt(R) E*, etaN = alpha
 sqrt(m kN) d^(1/4), integrated with scipy at a step far below the DEM's,
 once against the moving wall and once against a static wall (restitution e).
 """
+import re
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from contact_tools import set_collision_model
 from fbald.foam import run_app
 from wall_cases import parameters, prepare, read_points
 
@@ -46,9 +49,13 @@ def contact_ode(par, moving, u0=0.0):
     return sol.y[1, -1]
 
 
-@pytest.fixture(scope="module")
-def rebound(tmp_path_factory):
+@pytest.fixture(scope="module", params=["pairCollision", "binnedCollision"])
+def rebound(request, tmp_path_factory):
+    """Both collision engines: binnedCollision places the wall at its
+    analytic position at each sub-step and lists the wall faces with the
+    envelope of that motion."""
     case = prepare(tmp_path_factory.mktemp("rebound") / "case", name="wallParticleRebound")
+    set_collision_model(case, request.param)
     log = run_app("ultrasonicDPMFoam", case)
     par = parameters(case)
     end = f"{par['endTime']:g}"
@@ -120,3 +127,34 @@ def test_free_particle_keeps_its_position_as_the_mesh_moves(free_particle):
     assert X.shape == (1, 3)
     assert np.abs(X[0] - [5e-5, 1e-4, 1e-4]).max() < 1e-12
     assert np.abs(U[0]).max() == 0.0
+
+
+def test_wall_motion_renews_no_wall_list(tmp_path):
+    """binnedCollision, the free particle of the test above (force-free, its
+    surface 30 um off the resting wall, so inside the listed envelope of the
+    20 um vibration) on the ultrasonicWallMotion mesh: over 2.25 periods the
+    lists are built once, at the start. Counting the wall's offsets and the
+    sliding of the walls around it as wall motion would renew the wall list
+    whenever they had moved skin/2 since the last build."""
+    f, periods = 20e3, 2.25
+    case = prepare(tmp_path / "case", name="wallParticleRebound",
+                   frequency=f, t0=0, deltaT=1 / (40 * f), endTime=periods / f)
+    (case / "constant" / "kinematicCloudPositions").write_text(
+        "FoamFile { version 2.0; format ascii; class vectorField;"
+        " object kinematicCloudPositions; }\n((5e-5 1e-4 1e-4))\n")
+    set_collision_model(case, "binnedCollision", debug=True)
+    # ultrasonicWallMotion gives the lists the reach of the mesh motion
+    # (this case's slip walls slide with the vibrating plate)
+    dm = case / "constant" / "dynamicMeshDict"
+    dm.write_text(dm.read_text().replace(
+        "motionSolver    displacementLaplacian;", "motionSolver    ultrasonicWallMotion;"))
+    log = run_app("ultrasonicDPMFoam", case).read_text()
+    builds = re.findall(r"binnedCollision: (wall )?list build", log)
+    steps = len(re.findall(r"^Time = ", log, re.M))
+    print(f"{steps} steps, list builds {len(builds)}"
+          f" ({sum(1 for b in builds if b)} wall only)")
+    assert steps == 90
+    assert builds == [""]
+    # the particle sees the wall: it is a wall-face candidate of the lists
+    m = re.search(r"list build 1 .*?(\d+) parcel-wall face candidates", log)
+    assert m and int(m.group(1)) >= 1

@@ -306,6 +306,41 @@ void Foam::ultrasonicWallMotionSolver::solve()
 }
 
 
+Foam::scalar Foam::ultrasonicWallMotionSolver::startTime() const
+{
+    scalar t0 = VGREAT;
+    forAll(wallPatches_, k)
+    {
+        t0 = min(t0, wall(k).startTime());
+    }
+    return t0;
+}
+
+
+bool Foam::ultrasonicWallMotionSolver::displacementBound
+(
+    scalarField& bound
+) const
+{
+    if (shapes_.empty())
+    {
+        // Asked before the first step's motion (the DEM runs first): the
+        // shapes are those the first solve() would compute on this mesh
+        const_cast<ultrasonicWallMotionSolver&>(*this).calcShapes();
+    }
+
+    bound.setSize(fvMesh_.nPoints());
+    bound = 0;
+    forAll(wallPatches_, k)
+    {
+        // |s_k(t)| <= A_k at any time, the ramp included
+        bound += wall(k).amplitude()*mag(shapes_[k]);
+    }
+
+    return true;
+}
+
+
 void Foam::ultrasonicWallMotionSolver::updateMesh(const mapPolyMesh& mpm)
 {
     displacementMotionSolver::updateMesh(mpm);

@@ -144,6 +144,17 @@ public:
 
         //- Map points0 and drop the shapes (solved again on the new mesh)
         virtual void updateMesh(const mapPolyMesh&);
+
+        //- Earliest start time of the vibrating walls: until then every
+        //  displacement is zero
+        scalar startTime() const;
+
+        //- Largest distance each mesh point moves from its rest position,
+        //  sum_k A_k |shape_k| (A_k the k-th wall's amplitude): a DEM
+        //  contact search can list wall faces with this margin instead of
+        //  renewing its lists as the walls move. Solves the shapes if
+        //  the first solve() has not yet; always true.
+        bool displacementBound(scalarField& bound) const;
 };
 
 

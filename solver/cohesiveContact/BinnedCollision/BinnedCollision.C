@@ -12,6 +12,7 @@
 #include "PstreamBuffers.H"
 #include "vectorTensorTransform.H"
 #include "ultrasonicWallDisplacementPointPatchVectorField.H"
+#include "ultrasonicWallMotionSolver.H"
 #include "volFields.H"
 #include "contactCoeffs.H"
 
@@ -213,7 +214,7 @@ void Foam::BinnedCollision<CloudType>::updateWallMotion()
     patchVibrating_.setSize(nPatches, false);
     patchOffset_.setSize(nPatches, Zero);
     patchVelocity_.setSize(nPatches, Zero);
-    buildPatchOffset_.setSize(nPatches, Zero);
+    patchEnvelope_.setSize(nPatches, Zero);
 
     for (label patchi = 0; patchi < nPatches; ++patchi)
     {
@@ -228,6 +229,18 @@ void Foam::BinnedCollision<CloudType>::updateWallMotion()
             );
         patchOffset_[patchi] = offset;
         patchVelocity_[patchi] = velocity;
+
+        // The analytic wall stays within +-A of its rest position, so it
+        // moves at most 2A from where any build saw it
+        patchEnvelope_[patchi] = 0;
+        if (patchVibrating_[patchi])
+        {
+            patchEnvelope_[patchi] =
+                2*ultrasonicWallDisplacementPointPatchVectorField::find
+                (
+                    mesh, patchi
+                )->amplitude();
+        }
     }
 }
 
@@ -253,34 +266,36 @@ void Foam::BinnedCollision<CloudType>::staleLists
             );
     }
 
-    scalar maxWallDispSqr = 0;
-    const pointField& points = this->owner().mesh().points();
-    forAll(wallPointLabels_, i)
+    // Walls: each face point where the DEM sees it now (mesh point plus its
+    // patch's analytic offset) against the build, less the envelope the
+    // build already covered for that face. A vibrating wall's own motion
+    // stays inside its envelope, so only other wall motion renews the lists
+    const polyMesh& mesh = this->owner().mesh();
+    const pointField& points = mesh.points();
+    const labelList& patchID = mesh.boundaryMesh().patchID();
+    scalar maxWallDisp = 0;
+    label fp = 0;
+    forAll(wallFaces_, w)
     {
-        maxWallDispSqr =
-            max
-            (
-                maxWallDispSqr,
-                magSqr(points[wallPointLabels_[i]] - buildWallPoints_[i])
-            );
-    }
-
-    // Pairs: two parcels each within skin/2 of their build positions are
-    // still listed if in range. Walls: parcel plus wall motion, so a
-    // moving (vibrating) wall renews only the wall lists
-    // The analytic offsets of vibrating walls move them as well
-    forAll(patchOffset_, patchi)
-    {
-        maxWallDispSqr =
-            max
-            (
-                maxWallDispSqr,
-                magSqr(patchOffset_[patchi] - buildPatchOffset_[patchi])
-            );
+        const label facei = wallFaces_[w];
+        const vector& offset =
+            patchOffset_[patchID[facei - mesh.nInternalFaces()]];
+        scalar faceDispSqr = 0;
+        for (const label pointi : mesh.faces()[facei])
+        {
+            faceDispSqr =
+                max
+                (
+                    faceDispSqr,
+                    magSqr(points[pointi] + offset - buildWallPoints_[fp++])
+                );
+        }
+        maxWallDisp =
+            max(maxWallDisp, sqrt(faceDispSqr) - wallFaceEnvelope_[w]);
     }
 
     pairs = sqrt(maxDispSqr) > 0.5*skin_;
-    walls = sqrt(maxWallBuildDispSqr) + sqrt(maxWallDispSqr) > 0.5*skin_;
+    walls = sqrt(maxWallBuildDispSqr) + maxWallDisp > 0.5*skin_;
 }
 
 
@@ -307,15 +322,20 @@ void Foam::BinnedCollision<CloudType>::buildLists
     if (walls)
     {
         wallBuildPositions_ = positions_;
-        buildPatchOffset_ = patchOffset_;
     }
 
-    // Bins over the mesh and the parcels
-    boundBox bb(mesh.points(), false);
+    // Bins over the parcels only (a bed fills a small part of its column);
+    // wall faces outside these bins have no candidates
+    boundBox bb;
     if (nParcels)
     {
         bb.add(positions_);
     }
+    else
+    {
+        bb.add(point::zero);
+    }
+    const boundBox parcelBb(bb);
     const binGrid grid(bb, binSize_, max(label(64)*nParcels, label(100000)));
     const label nBins = grid.size();
 
@@ -425,18 +445,60 @@ void Foam::BinnedCollision<CloudType>::buildLists
             }
         }
 
+        // Envelope of each wall face, the distance its points may move
+        // from where this build sees them before the lists must be renewed:
+        // 2A for the faces of a vibrating patch (the analytic offset), and
+        // twice the largest displacement the mesh motion gives the face's
+        // points (ultrasonicWallMotion knows it: the edges of the vibrating
+        // plate, walls sliding along with it); with another motion solver,
+        // 2A for every face that shares a point with a vibrating patch
+        const label nPatches = mesh.boundaryMesh().size();
+        const ultrasonicWallMotionSolver* motionPtr =
+            mesh.findObject<ultrasonicWallMotionSolver>("dynamicMeshDict");
+        scalarField pointBound;
+        const bool haveBound =
+            motionPtr && motionPtr->displacementBound(pointBound);
+        Map<scalar> pointEnvelope;
+        for (label patchi = 0; !haveBound && patchi < nPatches; ++patchi)
         {
-            labelHashSet wallPoints;
-            for (const label facei : wallFaces_)
+            if (patchEnvelope_[patchi] > 0)
             {
-                wallPoints.insert(mesh.faces()[facei]);
+                const labelList& patchPoints =
+                    mesh.boundaryMesh()[patchi].meshPoints();
+                for (const label pointi : patchPoints)
+                {
+                    scalar& e = pointEnvelope(pointi, 0);
+                    e = max(e, patchEnvelope_[patchi]);
+                }
             }
-            wallPointLabels_ = wallPoints.sortedToc();
-            buildWallPoints_ = pointField(mesh.points(), wallPointLabels_);
+        }
+        wallFaceEnvelope_.setSize(wallFaces_.size());
+        buildWallPoints_.clear();
+        forAll(wallFaces_, w)
+        {
+            const label facei = wallFaces_[w];
+            const label patchi = patchID[facei - mesh.nInternalFaces()];
+            scalar e = patchEnvelope_[patchi];
+            for (const label pointi : mesh.faces()[facei])
+            {
+                e =
+                    max
+                    (
+                        e,
+                        haveBound
+                      ? 2*pointBound[pointi]
+                      : pointEnvelope.lookup(pointi, 0)
+                    );
+                buildWallPoints_.append
+                (
+                    mesh.points()[pointi] + patchOffset_[patchi]
+                );
+            }
+            wallFaceEnvelope_[w] = e;
         }
 
-        // Candidate wall faces of each parcel: within its effective radius plus
-        // the skin at the build
+        // Candidate wall faces of each parcel: within its effective radius
+        // plus the skin and the face's envelope at the build
         scalarList reach(nParcels);
         scalar reachMax = 0;
         forAll(parcels_, i)
@@ -446,14 +508,22 @@ void Foam::BinnedCollision<CloudType>::buildLists
         }
 
         DynamicList<labelPair> candidates;
-        for (const label facei : wallFaces_)
+        forAll(wallFaces_, w)
         {
+            const label facei = wallFaces_[w];
             const face& f = mesh.faces()[facei];
+            const scalar envelope = wallFaceEnvelope_[w];
             const vector& offset =
                 patchOffset_[patchID[facei - mesh.nInternalFaces()]];
             boundBox fbb(mesh.points(), f, false);
-            const point lo = fbb.min() + offset - vector::uniform(reachMax);
-            const point hi = fbb.max() + offset + vector::uniform(reachMax);
+            const point lo =
+                fbb.min() + offset - vector::uniform(reachMax + envelope);
+            const point hi =
+                fbb.max() + offset + vector::uniform(reachMax + envelope);
+            if (!parcelBb.overlaps(boundBox(lo, hi)))
+            {
+                continue;
+            }
 
             const label k1 = grid.index(hi.z(), 2);
             for (label k = grid.index(lo.z(), 2); k <= k1; ++k)
@@ -478,7 +548,7 @@ void Foam::BinnedCollision<CloudType>::buildLists
                                     positions_[i] - offset,
                                     mesh.points()
                                 );
-                            if (nearest.distance() < reach[i])
+                            if (nearest.distance() < reach[i] + envelope)
                             {
                                 candidates.append(labelPair(i, facei));
                             }
@@ -1034,12 +1104,21 @@ Foam::label Foam::BinnedCollision<CloudType>::nSubCycles() const
 
     if (pairModel_->controlsTimestep())
     {
-        nSubCycles =
-            max
+        const PairHertzMindlinJKR<CloudType>* jkrPtr =
+            isA<PairHertzMindlinJKR<CloudType>>(pairModel_());
+
+        // The JKR model resolves the fastest particle that can touch
+        // another in this step; other models, the fastest particle
+        const label nPair =
+            jkrPtr
+          ? jkrPtr->nSubCycles
             (
-                nSubCycles,
-                returnReduce(pairModel_->nSubCycles(), maxOp<label>())
-            );
+                contactSpeed(returnReduce(jkrPtr->separationDistance(), maxOp<scalar>()))
+            )
+          : pairModel_->nSubCycles();
+
+        nSubCycles =
+            max(nSubCycles, returnReduce(nPair, maxOp<label>()));
     }
 
     if (wallModel_->controlsTimestep())
@@ -1072,6 +1151,177 @@ void Foam::BinnedCollision<CloudType>::setPositions
 )
 {
     externalPositions_ = positions;
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::BinnedCollision<CloudType>::contactSpeed
+(
+    const scalar separation
+) const
+{
+    using binnedCollisionDetail::binGrid;
+    using binnedCollisionDetail::distanceSqr;
+
+    const polyMesh& mesh = this->owner().mesh();
+    const scalar dt = this->owner().time().deltaTValue();
+
+    // Each parcel's position, radius, travel speed |U| and contact speed
+    // |U| + |omega| r (what the Hertz bound takes), then those of other
+    // processors' parcels near this one
+    DynamicList<point> x(this->owner().size());
+    DynamicList<scalar> r(this->owner().size());
+    DynamicList<scalar> u(this->owner().size());
+    DynamicList<scalar> s(this->owner().size());
+    scalar uMax = 0;
+    scalar rMax = 0;
+    for (const parcelType& p : this->owner())
+    {
+        x.append(p.position());
+        r.append(0.5*p.d());
+        u.append(mag(p.U()));
+        s.append(u.last() + mag(p.omega())*r.last());
+        uMax = max(uMax, u.last());
+        rMax = max(rMax, r.last());
+    }
+    const label nLocal = x.size();
+    reduce(uMax, maxOp<scalar>());
+    reduce(rMax, maxOp<scalar>());
+
+    // Two parcels can touch within the step if their centre distance is
+    // below the sum of their radii and the JKR separation distance plus
+    // twice the distance both travel at their present speeds (twice: the
+    // speeds change in the step)
+    const scalar rangeMax = 2*rMax + separation + 4*uMax*dt;
+
+    if (Pstream::parRun())
+    {
+        const label nProcs = Pstream::nProcs();
+        const label myProc = Pstream::myProcNo();
+        List<boundBox> bounds(nProcs);
+        bounds[myProc] = boundBox(mesh.points(), false);
+        Pstream::gatherList(bounds);
+        Pstream::scatterList(bounds);
+
+        PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+        for (label proci = 0; proci < nProcs; ++proci)
+        {
+            if (proci == myProc)
+            {
+                continue;
+            }
+            DynamicList<point> sx;
+            DynamicList<scalar> sr, su;
+            for (label i = 0; i < nLocal; ++i)
+            {
+                if (distanceSqr(bounds[proci], x[i]) < sqr(rangeMax))
+                {
+                    sx.append(x[i]);
+                    sr.append(r[i]);
+                    su.append(u[i]);
+                }
+            }
+            UOPstream toProc(proci, pBufs);
+            toProc << sx << sr << su;
+        }
+        pBufs.finishedSends();
+        for (label proci = 0; proci < nProcs; ++proci)
+        {
+            if (proci == myProc)
+            {
+                continue;
+            }
+            UIPstream fromProc(proci, pBufs);
+            List<point> rx;
+            List<scalar> rr, ru;
+            fromProc >> rx >> rr >> ru;
+            x.append(rx);
+            r.append(rr);
+            u.append(ru);
+        }
+    }
+
+    if (!nLocal)
+    {
+        return 0;
+    }
+
+    // Local bounds (no reduction: a processor without parcels has left)
+    const boundBox bb(x, false);
+    const binGrid grid(bb, rangeMax, max(label(64)*x.size(), label(100000)));
+    labelList binStart(grid.size() + 1, Zero);
+    labelList bin(x.size());
+    forAll(x, i)
+    {
+        bin[i] =
+            grid.bin
+            (
+                grid.index(x[i].x(), 0),
+                grid.index(x[i].y(), 1),
+                grid.index(x[i].z(), 2)
+            );
+        ++binStart[bin[i] + 1];
+    }
+    for (label b = 0; b < grid.size(); ++b)
+    {
+        binStart[b + 1] += binStart[b];
+    }
+    labelList binMembers(x.size());
+    {
+        labelList cursor(SubList<label>(binStart, grid.size()));
+        forAll(bin, i)
+        {
+            binMembers[cursor[bin[i]]++] = i;
+        }
+    }
+
+    // Fastest local parcel that can touch another one (local or not)
+    scalar speed = 0;
+    for (label i = 0; i < nLocal; ++i)
+    {
+        if (s[i] <= speed)
+        {
+            continue;
+        }
+        const label bi = grid.index(x[i].x(), 0);
+        const label bj = grid.index(x[i].y(), 1);
+        const label bk = grid.index(x[i].z(), 2);
+        bool touches = false;
+        for (label k = max(bk - 1, 0); !touches && k <= min(bk + 1, grid.n[2] - 1); ++k)
+        {
+            for (label j = max(bj - 1, 0); !touches && j <= min(bj + 1, grid.n[1] - 1); ++j)
+            {
+                for (label ii = max(bi - 1, 0); !touches && ii <= min(bi + 1, grid.n[0] - 1); ++ii)
+                {
+                    const label b = grid.bin(ii, j, k);
+                    for (label m = binStart[b]; m < binStart[b + 1]; ++m)
+                    {
+                        const label other = binMembers[m];
+                        if
+                        (
+                            other != i
+                         && magSqr(x[other] - x[i])
+                          < sqr
+                            (
+                                r[i] + r[other] + separation
+                              + 2*(u[i] + u[other])*dt
+                            )
+                        )
+                        {
+                            touches = true;
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+        if (touches)
+        {
+            speed = s[i];
+        }
+    }
+
+    return speed;
 }
 
 

@@ -20,17 +20,24 @@ Description
       project's pairHertzMindlinJKR takes these positions directly (the
       same values, so the same arithmetic); other pair models are called
       through the PairModel interface and recompute them.
-    - Bins: a uniform grid over the mesh bounds with bins no smaller than
-      maxInteractionDistance + skin, so the 27 bins around a parcel's bin
-      hold every parcel within that range.
+    - Bins: a uniform grid over the parcels' bounds with bins no smaller
+      than maxInteractionDistance + skin, so the 27 bins around a parcel's
+      bin hold every parcel within that range (a bed fills a small part of
+      its column; wall faces outside the bins have no candidates).
     - Verlet lists: a half neighbour list (pairs i < j within
       maxInteractionDistance + skin) and a list of the wall faces within
-      maxInteractionDistance/2 + skin of each parcel, both in compressed
-      rows (contiguous arrays). The pair list is rebuilt only when a
-      parcel has moved more than skin/2 since its build, the wall list when
-      a parcel's displacement plus the largest wall-point displacement
-      exceeds skin/2 (a vibrating wall renews only the wall list), both
-      when parcels were added or removed.
+      maxInteractionDistance/2 + skin + the face's envelope of each
+      parcel, both in compressed rows (contiguous arrays). The envelope of
+      a face is how far its points may move without renewing the lists:
+      2A on a vibrating patch (its analytic motion), twice the bound of the
+      mesh motion at its points where the motion solver is
+      ultrasonicWallMotion (ultrasonicWallMotionSolver::displacementBound;
+      with another motion solver, 2A on every face sharing a point with a
+      vibrating patch). The pair list is rebuilt only when a parcel has
+      moved more than skin/2 since its build, the wall list when a
+      parcel's displacement plus the largest wall-point displacement
+      beyond its face's envelope exceeds skin/2, both when parcels were
+      added or removed.
       Between rebuilds a listed pair is passed to the pair model when its
       centres are within maxInteractionDistance.
     - Walls: faces of wall patches (area fraction above 0.5, as
@@ -43,12 +50,14 @@ Description
       position the mesh last moved them to) and moves at the analytic
       velocity of that time (ultrasonicWallDisplacement::wallMotion);
       analyticWallMotion no turns this off (mesh faces and U as
-      pairCollision). The wall lists count that offset as wall motion.
+      pairCollision). The envelope covers that offset.
     - Contact history stays in the parcels' collision records (tangential
       springs, JKR contact state), so it survives rebuilds and restarts;
       records not touched in a sub-step expire as with pairCollision.
     - Sub-cycling: as pairCollision, the largest count the pair and wall
-      models ask for.
+      models ask for; pairHertzMindlinJKR is asked for the Hertz impact of
+      the fastest parcel that can touch another within the fluid step
+      (contactSpeed), not of the fastest parcel of the cloud.
 
     - Parallel: at each build every processor's mesh bounds are gathered
       and each parcel within maxInteractionDistance + skin of another
@@ -157,11 +166,12 @@ class BinnedCollision
         bool analyticWallMotion_;
 
         //- Per patch: vibrating, offset of the wall from its mesh faces
-        //  and wall velocity at this sub-step; offsets at the wall build
+        //  and wall velocity at this sub-step, and the envelope (2A) of its
+        //  analytic motion
         boolList patchVibrating_;
         List<vector> patchOffset_;
         List<vector> patchVelocity_;
-        List<vector> buildPatchOffset_;
+        scalarList patchEnvelope_;
 
         //- The parcels, their origIds and positions this sub-step
         DynamicList<parcelType*> parcels_;
@@ -180,10 +190,12 @@ class BinnedCollision
         DynamicList<label> wallStart_;
         DynamicList<label> wallNeighbours_;
 
-        //- Wall faces (mesh face labels) and their points at the last build
+        //- Wall faces (mesh face labels), the envelope of each (the
+        //  analytic wall motion the lists cover) and their points where
+        //  the DEM saw them at the last build, face by face
         DynamicList<label> wallFaces_;
-        labelList wallPointLabels_;
-        pointField buildWallPoints_;
+        scalarList wallFaceEnvelope_;
+        DynamicList<point> buildWallPoints_;
 
         //- Parallel: mesh bounds of every processor at the last build
         List<boundBox> procBounds_;
@@ -228,6 +240,12 @@ class BinnedCollision
         //  the wall lists (parcel plus wall-point motion above skin/2) are
         //  out of date
         void staleLists(bool& pairs, bool& walls) const;
+
+        //- Largest contact speed (|U| + |omega| r) of the parcels that can
+        //  touch another parcel within this fluid step, for pairs that
+        //  touch up to the given gap beyond the sum of their radii;
+        //  parallel: with the parcels of other processors (one exchange)
+        scalar contactSpeed(const scalar separation) const;
 
         //- Build the bins and the pair and/or the wall lists
         void buildLists(const bool pairs, const bool walls);

@@ -181,6 +181,25 @@ Foam::scalar Foam::JKRContactLaw::rayleighTime
 }
 
 
+Foam::scalar Foam::JKRContactLaw::hertzImpactTime
+(
+    scalar mStar,
+    scalar Rstar,
+    scalar Estar,
+    scalar v
+)
+{
+    if (v <= 0)
+    {
+        return VGREAT;
+    }
+
+    // 2 int_0^1 dx/sqrt(1 - x^(5/2)) = 2 x 1.47164, times deltaMax/v
+    return
+        2*1.47164*pow(15*mStar/(16*Estar*sqrt(Rstar)), 0.4)*pow(v, -0.2);
+}
+
+
 Foam::vector Foam::JKRContactLaw::tangentialForce
 (
     vector& spring,

@@ -136,6 +136,18 @@ public:
         //- Largest tension of eq 11: 3 pi gamma R*
         static scalar pullOffForce(scalar Rstar, scalar gamma);
 
+        //- Duration of an elastic Hertz impact at normal speed v of bodies
+        //  of reduced mass mStar, reduced radius Rstar and modulus Estar:
+        //  2 x 1.4716 of the largest overlap over v, the largest overlap
+        //  (15 m* v^2/(16 E* sqrt(R*)))^(2/5) from the energy balance
+        static scalar hertzImpactTime
+        (
+            scalar mStar,
+            scalar Rstar,
+            scalar Estar,
+            scalar v
+        );
+
         //- Rayleigh time step of a particle of radius R
         //  pi R sqrt(rho/G)/(0.1631 nu + 0.8766), G = E/(2(1 + nu))
         static scalar rayleighTime

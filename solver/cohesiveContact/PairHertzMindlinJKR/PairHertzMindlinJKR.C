@@ -157,11 +157,29 @@ Foam::label Foam::PairHertzMindlinJKR<CloudType>::nSubCycles() const
     scalar rMin, rhoMax, UMagMax;
     findMinMaxProperties(rMin, rhoMax, UMagMax);
 
-    // Hertz impact time of the fastest particle on the smallest pair
-    // (R* = rMin/2); pi^(7/5) (5/4)^(2/5) = 5.429675
+    return nSubCycles(UMagMax);
+}
+
+
+template<class CloudType>
+Foam::label Foam::PairHertzMindlinJKR<CloudType>::nSubCycles
+(
+    const scalar UMagMax
+) const
+{
+    if (!this->owner().size())
+    {
+        return 1;
+    }
+
+    scalar rMin, rhoMax, UMagAll;
+    findMinMaxProperties(rMin, rhoMax, UMagAll);
+
+    // Hertz impact of the smallest, densest pair (m* = m/2, R* = rMin/2)
+    // at UMagMax, resolved in collisionResolutionSteps sub-steps
+    const scalar m = 4.0/3.0*constant::mathematical::pi*pow3(rMin)*rhoMax;
     const scalar dtHertz =
-        5.429675*0.5*rMin
-       *pow(rhoMax/(Estar_*sqrt(UMagMax) + VSMALL), 0.4)
+        JKRContactLaw::hertzImpactTime(0.5*m, 0.5*rMin, Estar_, UMagMax)
        /collisionResolutionSteps_;
 
     const scalar dtRayleigh =
@@ -171,6 +189,25 @@ Foam::label Foam::PairHertzMindlinJKR<CloudType>::nSubCycles() const
     (
         this->owner().time().deltaTValue()/min(dtHertz, dtRayleigh)
     );
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::PairHertzMindlinJKR<CloudType>::separationDistance() const
+{
+    scalar rMax = 0;
+    for (const typename CloudType::parcelType& p : this->owner())
+    {
+        rMax = max(rMax, 0.5*p.d());
+    }
+
+    if (rMax <= 0)
+    {
+        return 0;
+    }
+
+    // The separation overlap grows in magnitude with R*; R* <= rMax/2
+    return -JKRContactLaw::separationOverlap(0.5*rMax, Estar_, gamma_);
 }
 
 

@@ -185,8 +185,19 @@ public:
             return true;
         }
 
-        //- Sub-cycles for the Hertz impact and the Rayleigh bound
+        //- Sub-cycles for the Hertz impact of the fastest particle and
+        //  the Rayleigh bound
         virtual label nSubCycles() const;
+
+        //- Sub-cycles for a Hertz impact at speed UMagMax (a collision
+        //  model that knows which particles can touch in the step gives
+        //  the fastest of those) and the Rayleigh bound
+        label nSubCycles(const scalar UMagMax) const;
+
+        //- Largest centre gap beyond rA + rB at which a pair of the cloud
+        //  still touches: the JKR separation distance (-separation
+        //  overlap) of the largest reduced radius
+        scalar separationDistance() const;
 
         //- Evaluate the contact of a pair of parcels
         virtual void evaluatePair

@@ -6,6 +6,7 @@
 #include "JKRContactLaw.H"
 #include "contactCoeffs.H"
 #include "wordRes.H"
+#include "ultrasonicWallDisplacementPointPatchVectorField.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -208,10 +209,29 @@ Foam::label Foam::WallHertzMindlin<CloudType>::nSubCycles() const
         UMagMax = max(mag(p.U()) + mag(p.omega())*r, UMagMax);
     }
 
-    // Hertz impact time on the wall, R* = r, m* = m
+    // A vibrating wall striking a resting particle: the impact speed is the
+    // wall's (the same "fastest mover on a resting target" bound as the
+    // particles' speed), once the step (ending now) reaches its start time
+    const polyMesh& mesh = this->owner().mesh();
+    const scalar tEnd = this->owner().time().value();
+    forAll(mesh.boundaryMesh(), patchi)
+    {
+        const ultrasonicWallDisplacementPointPatchVectorField* wallPtr =
+            ultrasonicWallDisplacementPointPatchVectorField::find
+            (
+                mesh, patchi
+            );
+        if (wallPtr && tEnd > wallPtr->startTime())
+        {
+            UMagMax = max(UMagMax, wallPtr->speedBound());
+        }
+    }
+
+    // Hertz impact of the smallest, densest particle on the wall
+    // (m* = m, R* = r), resolved in collisionResolutionSteps sub-steps
+    const scalar m = 4.0/3.0*constant::mathematical::pi*pow3(rMin)*rhoMax;
     const scalar dtHertz =
-        5.429675*rMin
-       *pow(rhoMax/(Estar_*sqrt(UMagMax) + VSMALL), 0.4)
+        JKRContactLaw::hertzImpactTime(m, rMin, Estar_, UMagMax)
        /collisionResolutionSteps_;
 
     return ceil(this->owner().time().deltaTValue()/dtHertz);
