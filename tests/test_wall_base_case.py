@@ -97,6 +97,23 @@ def test_no_vibration_reproduces_static(still):
     assert du < 1e-4
 
 
+def test_mesh_waits_for_the_wall_start(tmp_path):
+    """A = 20 um, the wall starting after the run's end: until the first
+    motion the dynamic mesh is not updated (moveMesh.H), so the run is the
+    static one to the last bit, and no mesh points are written."""
+    par = dict(STILL, amplitude=20e-6, vibrationStart=1.0)
+    static = bed_case(tmp_path / "static", **par)
+    waiting = bed_case(tmp_path / "waiting", **par, meshMotion=DYNAMIC)
+    for case in (static, waiting):
+        solve(case)
+    ddp, dx, du = differences(static, waiting)
+    end = written_times(waiting)[-1]
+    print(f"wall waiting: dp max rel {ddp.max():.1e}, positions {dx:.1e} m,"
+          f" U rel {du:.1e}")
+    assert ddp.max() == 0 and dx == 0 and du == 0
+    assert not (waiting / end / "polyMesh" / "points").exists()
+
+
 # ------------------------------------------------------------ smoke variants
 
 VARIANTS = [(10e3, 20e-6), (20e3, 20e-6), (40e3, 20e-6),

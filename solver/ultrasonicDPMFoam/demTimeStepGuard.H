@@ -37,7 +37,14 @@
                 kinematicCloud.constProps().poissonsRatio()
             );
 
+        // The sub-cycles the cloud will take (binnedCollision asks where
+        // the parcels are): with frozen-mesh tracking on the start-of-step
+        // mesh held still, as the DEM sees it; a moving-mesh evaluation of
+        // every parcel position costs as much as a DEM sub-cycle
+        const bool wasMoving =
+            mesh.moving(!frozenMeshTracking && mesh.moving());
         const label nSub = kinematicCloud.collision().nSubCycles();
+        mesh.moving(wasMoving);
         const scalar dtDEM = runTime.deltaTValue()/nSub;
         const scalar ratio = dtDEM/tRayleigh;
 

@@ -29,6 +29,7 @@ Usage
 #include "dynamicFvMesh.H"
 #include "singlePhaseTransportModel.H"
 #include "PhaseIncompressibleTurbulenceModel.H"
+#include "ultrasonicWallMotionSolver.H"
 #include "pimpleControl.H"
 #include "CorrectPhi.H"
 #include "basicCartesianCollidingCloud.H"
@@ -68,6 +69,12 @@ int main(int argc, char *argv[])
     #include "createUcf.H"
     #include "initContinuityErrs.H"
 
+    // Stokes flow: the turbulence model holds only the near-wall distance
+    const bool stokesFlow = (continuousPhaseTurbulence->type() == "Stokes");
+    Info<< "Gas turbulence model " << continuousPhaseTurbulence->type()
+        << (stokesFlow ? ": near-wall distance renewed at write times" : "")
+        << nl << endl;
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -99,7 +106,7 @@ int main(int argc, char *argv[])
             kinematicCloud.storeGlobalPositions();
         }
 
-        mesh.update();
+        #include "moveMesh.H"
 
         #include "relocateCloud.H"
 
@@ -156,10 +163,7 @@ int main(int argc, char *argv[])
                 #include "pEqn.H"
             }
 
-            if (pimple.turbCorr())
-            {
-                continuousPhaseTurbulence->correct();
-            }
+            #include "correctTurbulence.H"
         }
 
         // The cloud's positions file is evaluated as its tracking was: on

@@ -1,0 +1,20 @@
+// Move the mesh, once a vibrating wall has started.
+// Before the walls' start time (the paper fluidizes the bed for 0.5 s
+// first) every displacement of ultrasonicWallMotion is zero, yet
+// dynamicMotionSolverFvMesh would recompute the geometry, the swept
+// volumes and the interpolation weights of the unmoved mesh in every step.
+// Until the first motion the step is therefore the static mesh's.
+{
+    const ultrasonicWallMotionSolver* wallMotionPtr =
+        mesh.findObject<ultrasonicWallMotionSolver>("dynamicMeshDict");
+
+    const bool wallsAtRest =
+        wallMotionPtr
+     && !mesh.moving()
+     && runTime.value() <= wallMotionPtr->startTime();
+
+    if (!wallsAtRest)
+    {
+        mesh.update();
+    }
+}
