@@ -81,6 +81,42 @@ struct binGrid
     }
 };
 
+//- Nearest point of a mesh face to p: the fan of triangles about the face
+//  centre, as face::nearestPoint, but with the mesh's stored centre c
+//  (face::nearestPoint recomputes the centre from the points at every call)
+inline pointHit nearestOnFace
+(
+    const face& f,
+    const point& c,
+    const point& p,
+    const UList<point>& points
+)
+{
+    if (f.size() == 3)
+    {
+        return triPointRef
+        (
+            points[f[0]], points[f[1]], points[f[2]]
+        ).nearestPoint(p);
+    }
+
+    pointHit nearest(p);
+    forAll(f, i)
+    {
+        const pointHit h =
+            triPointRef
+            (
+                points[f[i]], points[f[f.fcIndex(i)]], c
+            ).nearestPoint(p);
+
+        if (mag(h.distance()) < mag(nearest.distance()))
+        {
+            nearest = h;
+        }
+    }
+    return nearest;
+}
+
 //- Squared distance of a point from a box (zero inside)
 inline scalar distanceSqr(const boundBox& bb, const point& x)
 {
@@ -307,6 +343,7 @@ void Foam::BinnedCollision<CloudType>::buildLists
 )
 {
     using binnedCollisionDetail::binGrid;
+    using binnedCollisionDetail::nearestOnFace;
 
     checkSizes();
 
@@ -543,8 +580,10 @@ void Foam::BinnedCollision<CloudType>::buildLists
                         {
                             const label i = binParcels[s];
                             const pointHit nearest =
-                                f.nearestPoint
+                                nearestOnFace
                                 (
+                                    f,
+                                    mesh.faceCentres()[facei],
                                     positions_[i] - offset,
                                     mesh.points()
                                 );
@@ -828,6 +867,7 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
     const faceList& faces = mesh.faces();
     const pointField& points = mesh.points();
     const vectorField& faceAreas = mesh.faceAreas();
+    const vectorField& faceCentres = mesh.faceCentres();
     const labelList& patchID = mesh.boundaryMesh().patchID();
     const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
 
@@ -875,7 +915,10 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
             // A vibrating wall sits at its offset from the mesh faces
             const vector& offset = patchOffset_[patchi];
             const pointHit nearest =
-                faces[facei].nearestPoint(pos - offset, points);
+                nearestOnFace
+                (
+                    faces[facei], faceCentres[facei], pos - offset, points
+                );
 
             if (nearest.distance() >= r)
             {
