@@ -6,30 +6,34 @@ case per fluid step, JKR contacts unchanged).
 Method
     The base template (templates/fluidizedBed) at its smoke size (3 x 0.4 x
     20 mm, 15 x 2 x 100 cells, 1000 particles, JKR pair model and
-    wallHertzMindlin), 20 kHz, deltaT = 5e-6 s (10 steps per period), the
-    vibration on from t = 0, five configurations:
+    wallHertzMindlin, binnedCollision with Cartesian sub-cycles), 20 kHz,
+    deltaT = 5e-6 s (10 steps per period), the vibration on from t = 0,
+    five configurations:
       static   staticFvMesh (the wall never moves);
-      still    dynamicMotionSolverFvMesh with A = 0: the mesh is "changing"
-               in every step (motion solve, geometry) but nothing moves, so
-               the DEM sub-cycles match the static run;
+      still    dynamicMotionSolverFvMesh (ultrasonicWallMotion) with A = 0:
+               the mesh is "changing" in every step (geometry, swept
+               volumes) but nothing moves, so the contacts are those of the
+               static run;
       vibrating dynamicMotionSolverFvMesh, A = 20 um;
     each moving one with particleTracking frozenMesh (the default: the DEM
     on the start-of-step mesh held still) and movingMesh (upstream's
     moving-tet tracking). The cost per DEM sub-cycle separates the wall's
-    effect on the sub-cycle count (its speed shortens the Hertz time).
+    effect on the sub-cycle count (a wall impact at 2 pi f A is shorter).
     Cost per fluid step: the solver's ExecutionTime from the end of the
-    second step to the end of the run, over the steps in between; each
-    configuration run 3 times, the median of the three is reported.
-    With --perf (and `perf` installed), one more vibrating run is sampled (perf record
-    --call-graph dwarf) and the share of samples under
-    InteractionLists::buildInteractionLists (the "Mesh changing, rebuilding
-    InteractionLists from scratch" rebuild), under particle::movingTetGeometry
-    (a parcel's position on a moving mesh, recomputed from old and new
-    points at every call) and under the motion solver is given.
+    second step to the end of the run, over the steps in between. The
+    configurations run in turn, repeats times round (so a slow spell of the
+    shared machine falls on all of them), and the median of each is
+    reported. binnedCollision's debug switch counts its list builds.
+    With --perf (and `perf` installed), one more vibrating run is sampled
+    (perf record --call-graph dwarf) and the inclusive share of the motion
+    solver, of the mesh geometry update (fvMesh::movePoints), of the
+    list builds and of the collisions is given.
 
 Usage
-    python tests/benchmarks/wall_motion_cost.py [--steps N] [--repeats N] [--perf]
-Writes tests/benchmarks/results/wall_motion_cost.csv and wall_motion_cost.md.
+    python tests/benchmarks/wall_motion_cost.py [--steps N] [--repeats N]
+        [--particles N] [--frozen-only] [--perf]
+Writes tests/benchmarks/results/wall_motion_cost.csv and wall_motion_cost.md
+(wall_motion_cost_N.* for another particle count N).
 """
 from __future__ import annotations
 
@@ -69,20 +73,25 @@ CONFIGS = {
                                             amplitude=20e-6), "movingMesh"),
 }
 PERF_GROUPS = {
-    "InteractionLists rebuild": "InteractionLists<.*>::buildInteractionLists",
+    "mesh motion solve": r"(displacementLaplacianFvMotionSolver|ultrasonicWallMotionSolver)::solve",
+    "mesh geometry (fvMesh::movePoints)": r"fvMesh::movePoints",
     "moving-mesh parcel position": r"particle::movingTetGeometry",
-    "mesh motion solve": r"displacementLaplacianFvMotionSolver::solve",
-    "collision (PairCollision::collide)": r"PairCollision<.*>::collide\b",
+    "binnedCollision list builds": r"BinnedCollision<.*>::buildLists",
+    "collisions (BinnedCollision::collide)": r"BinnedCollision<.*>::collide\b",
+    "pressure solve": r"fvMatrix<double>::solveSegregated\b",
 }
 
 
 def make_case(root: Path, name: str, steps: int, params: dict,
-              tracking: str) -> Path:
+              tracking: str, particles: int) -> Path:
     case = root / name.replace(",", "").replace(" ", "_")
     shutil.copytree(TEMPLATE, case)
     set_parameters(case, frequency=20e3, vibrationStart=0, deltaT=DT,
+                   nParticles=particles,
                    endTime=steps * DT, writeInterval=steps * DT, **params)
     set_control(case, particleTracking=tracking)
+    cd = case / "system" / "controlDict"
+    cd.write_text(cd.read_text() + "\nDebugSwitches { binnedCollision 1; }\n")
     run_app("blockMesh", case)
     run_app("fbald", case, "packing", ".")
     return case
@@ -103,12 +112,13 @@ def step_costs(log: Path) -> dict:
     t = np.array([float(v) for v in re.findall(r"^ExecutionTime = (\S+) s", text, re.M)])
     steps = len(re.findall(r"^Time = ", text, re.M))
     sub = [int(v) for v in re.findall(r"^\s+(\d+) move-collide subCycles", text, re.M)]
-    rebuilds = text.count("rebuilding InteractionLists")
+    builds = re.findall(r"binnedCollision: (wall )?list build", text)
     return {
         # ExecutionTime has 0.01 s resolution: the mean step after the second
         "per_step": float((t[-1] - t[1]) / (t.size - 2)),
         "subcycles": float(np.mean(sub)) if sub else 1.0,
-        "rebuilds_per_step": rebuilds / max(steps, 1),
+        "pair_builds_per_step": sum(1 for b in builds if not b) / max(steps, 1),
+        "wall_builds_per_step": sum(1 for b in builds if b) / max(steps, 1),
     }
 
 
@@ -138,8 +148,13 @@ def perf_shares(case: Path) -> dict | None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--steps", type=int, default=40)
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--steps", type=int, default=200)
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--particles", type=int, default=1000,
+                    help="particles in the bed (1000: the smoke size; the"
+                         " paper's bed has 43,000 on this mesh)")
+    ap.add_argument("--frozen-only", action="store_true",
+                    help="leave out upstream's movingMesh tracking")
     ap.add_argument("--perf", action="store_true",
                     help="also sample one vibrating run with perf")
     args = ap.parse_args()
@@ -147,22 +162,27 @@ def main() -> None:
     rows = []
     with tempfile.TemporaryDirectory(prefix="wall_motion_cost_") as tmp:
         root = Path(tmp)
-        cases = {name: make_case(root, name, args.steps, *conf)
-                 for name, conf in CONFIGS.items()}
-        for name, case in cases.items():
-            runs = []
-            for k in range(args.repeats):
+        configs = {k: v for k, v in CONFIGS.items()
+                   if args.frozen_only is False or "movingMesh" not in k}
+        cases = {name: make_case(root, name, args.steps, *conf, args.particles)
+                 for name, conf in configs.items()}
+        runs = {name: [] for name in cases}
+        for k in range(args.repeats):
+            for name, case in cases.items():
                 clean(case)
                 log = run_app("ultrasonicDPMFoam", case, log=f"log.run{k}")
-                runs.append(step_costs(log))
-                print(f"{name} run {k}: {runs[-1]}", flush=True)
+                runs[name].append(step_costs(log))
+                print(f"{name} run {k}: {runs[name][-1]}", flush=True)
+        for name in cases:
+            r = runs[name]
             rows.append({
                 "config": name,
                 "steps": args.steps,
-                "median_step_s": statistics.median(r["per_step"] for r in runs),
-                "runs_step_s": " ".join(f"{r['per_step']:.4f}" for r in runs),
-                "subcycles_per_step": runs[0]["subcycles"],
-                "rebuilds_per_step": runs[0]["rebuilds_per_step"],
+                "median_step_s": statistics.median(x["per_step"] for x in r),
+                "runs_step_s": " ".join(f"{x['per_step']:.4f}" for x in r),
+                "subcycles_per_step": r[0]["subcycles"],
+                "pair_builds_per_step": r[0]["pair_builds_per_step"],
+                "wall_builds_per_step": r[0]["wall_builds_per_step"],
             })
         shares = perf_shares(cases["vibrating"]) if args.perf else None
 
@@ -175,7 +195,8 @@ def main() -> None:
         r["ratio_per_subcycle"] = (r["median_step_s"] / r["subcycles_per_step"]) / base_sub
 
     RESULTS.mkdir(exist_ok=True)
-    with open(RESULTS / "wall_motion_cost.csv", "w", newline="") as fh:
+    stem = "wall_motion_cost" + ("" if args.particles == 1000 else f"_{args.particles}")
+    with open(RESULTS / f"{stem}.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
@@ -183,16 +204,16 @@ def main() -> None:
     lines = [
         "# Cost per fluid step of the vibrating wall (wall_motion_cost.py)",
         "",
-        f"Base template at smoke size (1000 particles, 3000 cells), 20 kHz,"
-        f" deltaT {DT:g} s, {args.steps} steps, median of {args.repeats} runs"
-        " (per run: mean step after the second). Bar: vibrating <= 1.5x static.",
+        f"Base template at smoke size ({args.particles} particles, 3000 cells), 20 kHz,"
+        f" deltaT {DT:g} s, {args.steps} steps, median of {args.repeats} runs taken in turn"
+        " (per run: mean step after the second; solver CPU time). Bar: vibrating <= 1.5x static.",
         "",
-        "| config | median s/step | runs | DEM sub-cycles/step | list rebuilds/step | x static | x static per sub-cycle |",
+        "| config | median s/step | runs | DEM sub-cycles/step | list builds/step (pair, wall only) | x static | x static per sub-cycle |",
         "|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         lines.append(f"| {r['config']} | {r['median_step_s']:.4f} | {r['runs_step_s']} |"
-                     f" {r['subcycles_per_step']:.1f} | {r['rebuilds_per_step']:.1f} |"
+                     f" {r['subcycles_per_step']:.1f} | {r['pair_builds_per_step']:.2f}, {r['wall_builds_per_step']:.2f} |"
                      f" {r['ratio_to_static']:.2f} | {r['ratio_per_subcycle']:.2f} |")
     lines.append("")
     if shares:
@@ -201,7 +222,7 @@ def main() -> None:
         lines += [f"| {k} | {v:.1f} % |" for k, v in shares.items()]
     else:
         lines.append("perf not available: no split of the vibrating cost.")
-    (RESULTS / "wall_motion_cost.md").write_text("\n".join(lines) + "\n")
+    (RESULTS / f"{stem}.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
 
