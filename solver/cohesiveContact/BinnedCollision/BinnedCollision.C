@@ -1152,13 +1152,17 @@ Foam::label Foam::BinnedCollision<CloudType>::nSubCycles() const
 
         // The JKR model resolves the fastest particle that can touch
         // another in this step; other models, the fastest particle
-        const label nPair =
-            jkrPtr
-          ? jkrPtr->nSubCycles
-            (
-                contactSpeed(returnReduce(jkrPtr->separationDistance(), maxOp<scalar>()))
-            )
-          : pairModel_->nSubCycles();
+        label nPair = 1;
+        if (jkrPtr)
+        {
+            const scalar separation =
+                returnReduce(jkrPtr->separationDistance(), maxOp<scalar>());
+            nPair = jkrPtr->nSubCycles(contactSpeed(separation));
+        }
+        else
+        {
+            nPair = pairModel_->nSubCycles();
+        }
 
         nSubCycles =
             max(nSubCycles, returnReduce(nPair, maxOp<label>()));
@@ -1318,47 +1322,48 @@ Foam::scalar Foam::BinnedCollision<CloudType>::contactSpeed
         }
     }
 
-    // Fastest local parcel that can touch another one (local or not)
-    scalar speed = 0;
-    for (label i = 0; i < nLocal; ++i)
+    // Whether parcel i can touch another one (local or not) in the step
+    auto touchesAnother = [&](const label i)
     {
-        if (s[i] <= speed)
-        {
-            continue;
-        }
         const label bi = grid.index(x[i].x(), 0);
         const label bj = grid.index(x[i].y(), 1);
         const label bk = grid.index(x[i].z(), 2);
-        bool touches = false;
-        for (label k = max(bk - 1, 0); !touches && k <= min(bk + 1, grid.n[2] - 1); ++k)
+        for (label k = max(bk - 1, 0); k <= min(bk + 1, grid.n[2] - 1); ++k)
         {
-            for (label j = max(bj - 1, 0); !touches && j <= min(bj + 1, grid.n[1] - 1); ++j)
+            for (label j = max(bj - 1, 0); j <= min(bj + 1, grid.n[1] - 1); ++j)
             {
-                for (label ii = max(bi - 1, 0); !touches && ii <= min(bi + 1, grid.n[0] - 1); ++ii)
+                const label i0 = max(bi - 1, 0);
+                const label i1 = min(bi + 1, grid.n[0] - 1);
+                for (label ii = i0; ii <= i1; ++ii)
                 {
                     const label b = grid.bin(ii, j, k);
                     for (label m = binStart[b]; m < binStart[b + 1]; ++m)
                     {
                         const label other = binMembers[m];
+                        const scalar reach =
+                            r[i] + r[other] + separation
+                          + 2*(u[i] + u[other])*dt;
+
                         if
                         (
                             other != i
-                         && magSqr(x[other] - x[i])
-                          < sqr
-                            (
-                                r[i] + r[other] + separation
-                              + 2*(u[i] + u[other])*dt
-                            )
+                         && magSqr(x[other] - x[i]) < sqr(reach)
                         )
                         {
-                            touches = true;
-                            break;
+                            return true;
                         }
                     }
                 }
             }
         }
-        if (touches)
+        return false;
+    };
+
+    // Fastest local parcel that can touch another one
+    scalar speed = 0;
+    for (label i = 0; i < nLocal; ++i)
+    {
+        if (s[i] > speed && touchesAnother(i))
         {
             speed = s[i];
         }
