@@ -317,10 +317,8 @@ Foam::scalar Foam::ultrasonicWallMotionSolver::startTime() const
 }
 
 
-bool Foam::ultrasonicWallMotionSolver::displacementBound
-(
-    scalarField& bound
-) const
+Foam::tmp<Foam::scalarField>
+Foam::ultrasonicWallMotionSolver::displacementBound() const
 {
     if (shapes_.empty())
     {
@@ -329,15 +327,15 @@ bool Foam::ultrasonicWallMotionSolver::displacementBound
         const_cast<ultrasonicWallMotionSolver&>(*this).calcShapes();
     }
 
-    bound.setSize(fvMesh_.nPoints());
-    bound = 0;
+    tmp<scalarField> tbound(new scalarField(fvMesh_.nPoints(), Zero));
+    scalarField& bound = tbound.ref();
     forAll(wallPatches_, k)
     {
         // |s_k(t)| <= A_k at any time, the ramp included
         bound += wall(k).amplitude()*mag(shapes_[k]);
     }
 
-    return true;
+    return tbound;
 }
 
 

@@ -153,8 +153,8 @@ public:
         //  sum_k A_k |shape_k| (A_k the k-th wall's amplitude): a DEM
         //  contact search can list wall faces with this margin instead of
         //  renewing its lists as the walls move. Solves the shapes if
-        //  the first solve() has not yet; always true.
-        bool displacementBound(scalarField& bound) const;
+        //  the first solve() has not yet.
+        tmp<scalarField> displacementBound() const;
 };
 
 

@@ -79,7 +79,43 @@ struct binGrid
     {
         return i + n[0]*(j + n[1]*k);
     }
+
+    label bin(const point& x) const
+    {
+        return bin(index(x.x(), 0), index(x.y(), 1), index(x.z(), 2));
+    }
 };
+
+//- Sort points into the bins of a grid: the points of bin b are
+//  members[binStart[b]] .. members[binStart[b + 1] - 1], in ascending order
+inline void sortIntoBins
+(
+    const binGrid& grid,
+    const UList<point>& points,
+    labelList& binStart,
+    labelList& members
+)
+{
+    const label nBins = grid.size();
+    labelList pointBin(points.size());
+    binStart.setSize(nBins + 1);
+    binStart = 0;
+    forAll(points, i)
+    {
+        pointBin[i] = grid.bin(points[i]);
+        ++binStart[pointBin[i] + 1];
+    }
+    for (label b = 0; b < nBins; ++b)
+    {
+        binStart[b + 1] += binStart[b];
+    }
+    members.setSize(points.size());
+    labelList cursor(SubList<label>(binStart, nBins));
+    forAll(pointBin, i)
+    {
+        members[cursor[pointBin[i]]++] = i;
+    }
+}
 
 //- Nearest point of a mesh face to p: the fan of triangles about the face
 //  centre, as face::nearestPoint, but with the mesh's stored centre c
@@ -376,32 +412,9 @@ void Foam::BinnedCollision<CloudType>::buildLists
     const binGrid grid(bb, binSize_, max(label(64)*nParcels, label(100000)));
     const label nBins = grid.size();
 
-    labelList parcelBin(nParcels);
-    labelList binStart(nBins + 1, Zero);
-    forAll(positions_, i)
-    {
-        const point& x = positions_[i];
-        parcelBin[i] =
-            grid.bin
-            (
-                grid.index(x.x(), 0),
-                grid.index(x.y(), 1),
-                grid.index(x.z(), 2)
-            );
-        ++binStart[parcelBin[i] + 1];
-    }
-    for (label b = 0; b < nBins; ++b)
-    {
-        binStart[b + 1] += binStart[b];
-    }
-    labelList binParcels(nParcels);
-    {
-        labelList cursor(SubList<label>(binStart, nBins));
-        forAll(parcelBin, i)
-        {
-            binParcels[cursor[parcelBin[i]]++] = i;
-        }
-    }
+    labelList binStart;
+    labelList binParcels;
+    binnedCollisionDetail::sortIntoBins(grid, positions_, binStart, binParcels);
 
     // Half neighbour list: j > i within the list range
     if (pairs)
@@ -492,9 +505,12 @@ void Foam::BinnedCollision<CloudType>::buildLists
         const label nPatches = mesh.boundaryMesh().size();
         const ultrasonicWallMotionSolver* motionPtr =
             mesh.findObject<ultrasonicWallMotionSolver>("dynamicMeshDict");
+        const bool haveBound = motionPtr;
         scalarField pointBound;
-        const bool haveBound =
-            motionPtr && motionPtr->displacementBound(pointBound);
+        if (haveBound)
+        {
+            pointBound = motionPtr->displacementBound();
+        }
         Map<scalar> pointEnvelope;
         for (label patchi = 0; !haveBound && patchi < nPatches; ++patchi)
         {
@@ -1296,31 +1312,9 @@ Foam::scalar Foam::BinnedCollision<CloudType>::contactSpeed
     // Local bounds (no reduction: a processor without parcels has left)
     const boundBox bb(x, false);
     const binGrid grid(bb, rangeMax, max(label(64)*x.size(), label(100000)));
-    labelList binStart(grid.size() + 1, Zero);
-    labelList bin(x.size());
-    forAll(x, i)
-    {
-        bin[i] =
-            grid.bin
-            (
-                grid.index(x[i].x(), 0),
-                grid.index(x[i].y(), 1),
-                grid.index(x[i].z(), 2)
-            );
-        ++binStart[bin[i] + 1];
-    }
-    for (label b = 0; b < grid.size(); ++b)
-    {
-        binStart[b + 1] += binStart[b];
-    }
-    labelList binMembers(x.size());
-    {
-        labelList cursor(SubList<label>(binStart, grid.size()));
-        forAll(bin, i)
-        {
-            binMembers[cursor[bin[i]]++] = i;
-        }
-    }
+    labelList binStart;
+    labelList binMembers;
+    binnedCollisionDetail::sortIntoBins(grid, x, binStart, binMembers);
 
     // Whether parcel i can touch another one (local or not) in the step
     auto touchesAnother = [&](const label i)

@@ -157,7 +157,7 @@ Foam::label Foam::PairHertzMindlinJKR<CloudType>::nSubCycles() const
     scalar rMin, rhoMax, UMagMax;
     findMinMaxProperties(rMin, rhoMax, UMagMax);
 
-    return nSubCycles(UMagMax);
+    return nSubCycles(rMin, rhoMax, UMagMax);
 }
 
 
@@ -175,6 +175,18 @@ Foam::label Foam::PairHertzMindlinJKR<CloudType>::nSubCycles
     scalar rMin, rhoMax, UMagAll;
     findMinMaxProperties(rMin, rhoMax, UMagAll);
 
+    return nSubCycles(rMin, rhoMax, UMagMax);
+}
+
+
+template<class CloudType>
+Foam::label Foam::PairHertzMindlinJKR<CloudType>::nSubCycles
+(
+    const scalar rMin,
+    const scalar rhoMax,
+    const scalar UMagMax
+) const
+{
     // Hertz impact of the smallest, densest pair (m* = m/2, R* = rMin/2)
     // at UMagMax, resolved in collisionResolutionSteps sub-steps
     const scalar m = 4.0/3.0*constant::mathematical::pi*pow3(rMin)*rhoMax;

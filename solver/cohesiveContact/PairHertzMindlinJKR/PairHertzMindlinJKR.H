@@ -148,6 +148,15 @@ class PairHertzMindlinJKR
             scalar& UMagMax
         ) const;
 
+        //- Sub-cycles for the Hertz impact of the smallest, densest pair
+        //  at UMagMax and for the Rayleigh bound
+        label nSubCycles
+        (
+            const scalar rMin,
+            const scalar rhoMax,
+            const scalar UMagMax
+        ) const;
+
         //- Cache the R*-dependent constants for R*
         void cacheRstar(const scalar Rstar) const;
 
