@@ -137,6 +137,7 @@ BC = "0/pointDisplacement"
 CLOUD = "constant/kinematicCloudProperties"
 PAIR = "pairHertzMindlinJKRCoeffs"
 WALL = "wallHertzMindlinCoeffs"
+CONTROL = "system/controlDict"
 # (what, parameter to set | (file, block, entry, value or None to remove), words)
 MODELS = [
     ("BC negative amplitude", {"amplitude": -1e-6}, ["amplitude", "-1e-06", "negative"]),
@@ -169,6 +170,10 @@ MODELS = [
      ["frictionCoefficient", "-1"]),
     ("wall negative surface energy", (CLOUD, WALL, "surfaceEnergy", "-1"), ["surfaceEnergy", "-1"]),
     ("wall missing restitution", (CLOUD, WALL, "restitution", None), ["restitution", "not found"]),
+    ("unknown particleTracking", (CONTROL, None, "particleTracking", "tetMesh"),
+     ["particleTracking", "tetMesh", "frozenMesh", "movingMesh"]),
+    ("unknown cellPointWeights", (CONTROL, None, "cellPointWeights", "fresh"),
+     ["cellPointWeights", "fresh", "rest", "moving"]),
 ]
 
 
@@ -186,7 +191,12 @@ def meshed(tmp_path_factory):
 
 
 def edit_block(text, block, entry, value):
-    """Set (value) or remove (None) entry inside the named sub-dictionary."""
+    """Set (value) or remove (None) entry inside the named sub-dictionary
+    (block None: a top-level entry that the file holds)."""
+    if block is None:
+        line = re.compile(rf"^{re.escape(entry)}\s+[^;]*;\n", re.M)
+        assert line.search(text), entry
+        return line.sub("" if value is None else f"{entry} {value};\n", text, count=1)
     start = text.index(block)
     open_ = text.index("{", start)
     depth, i = 0, open_

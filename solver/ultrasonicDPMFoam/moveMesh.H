@@ -4,6 +4,8 @@
 // dynamicMotionSolverFvMesh would recompute the geometry, the swept
 // volumes and the interpolation weights of the unmoved mesh in every step.
 // Until the first motion the step is therefore the static mesh's.
+// The mesh objects named in heldMeshObjects (createHeldMeshObjects.H) are
+// kept over the motion.
 {
     const ultrasonicWallMotionSolver* wallMotionPtr =
         mesh.findObject<ultrasonicWallMotionSolver>("dynamicMeshDict");
@@ -15,6 +17,11 @@
 
     if (!wallsAtRest)
     {
+        meshObjectHold hold(mesh.thisDb(), heldMeshObjects);
         mesh.update();
+        if (mesh.topoChanging())
+        {
+            hold.discard();
+        }
     }
 }

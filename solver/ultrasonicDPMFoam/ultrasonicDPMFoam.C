@@ -36,6 +36,7 @@ Usage
 #include "JKRContactLaw.H"
 #include "contactCoeffs.H"
 #include "ultrasonicWallDisplacementPointPatchVectorField.H"
+#include "meshObjectHold.H"
 
 // Upstream's createFields.H names the cloud type through this macro: the
 // colliding cloud with Cartesian DEM sub-cycles (cartesianSubCycles)
@@ -65,6 +66,7 @@ int main(int argc, char *argv[])
     #include "createDyMControls.H"
     #include "createWallVelocity.H"
     #include "createParticleTracking.H"
+    #include "createHeldMeshObjects.H"
     #include "createFields.H"
     #include "createUcf.H"
     #include "initContinuityErrs.H"

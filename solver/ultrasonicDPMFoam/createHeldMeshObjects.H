@@ -1,0 +1,38 @@
+// Mesh objects kept over each mesh motion (meshObjectHold.H, moveMesh.H).
+//
+// The GAMG agglomeration is always kept: it is a coarsening pattern only,
+// and any pattern solves the same equations to the same tolerance. The
+// face-area pairing of the mesh at rest also converges in fewer
+// iterations on the vibrating mesh than a fresh pairing every step.
+//
+// controlDict cellPointWeights chooses the weights with which the cloud's
+// cellPoint interpolation takes the gas velocity to the mesh points:
+//   rest    (default) the inverse-distance weights of the mesh as it was
+//           when they were first made (at rest, before the wall starts),
+//           kept over the motion. Where the mesh translates with the plate
+//           they are exact; elsewhere the cell centres move against the
+//           points by at most the amplitude (maxCellFraction of the wall
+//           cell), near the plate's edges.
+//   moving  upstream: volPointInterpolation renews its boundary addressing
+//           and its weights at every mesh motion.
+const word cellPointWeights
+(
+    runTime.controlDict().lookupOrDefault<word>("cellPointWeights", "rest")
+);
+
+if (cellPointWeights != "rest" && cellPointWeights != "moving")
+{
+    FatalIOErrorInFunction(runTime.controlDict())
+        << "cellPointWeights " << cellPointWeights << " is not known;"
+        << " allowed: rest (default) or moving"
+        << exit(FatalIOError);
+}
+
+wordList heldMeshObjects({word("GAMGAgglomeration")});
+if (cellPointWeights == "rest")
+{
+    heldMeshObjects.append(word("volPointInterpolation"));
+}
+
+Info<< "Cell-to-point weights on a moving mesh: " << cellPointWeights << nl
+    << endl;
