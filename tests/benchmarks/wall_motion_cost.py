@@ -17,7 +17,9 @@ Method
       vibrating dynamicMotionSolverFvMesh, A = 20 um;
     each moving one with particleTracking frozenMesh (the default: the DEM
     on the start-of-step mesh held still) and movingMesh (upstream's
-    moving-tet tracking). The cost per DEM sub-cycle separates the wall's
+    moving-tet tracking), and the vibrating one also with cellPointWeights
+    moving (upstream: the cloud's cell-to-point weights renewed at every
+    motion; the default keeps those of the mesh at rest). The cost per DEM sub-cycle separates the wall's
     effect on the sub-cycle count (a wall impact at 2 pi f A is shorter).
     Cost per fluid step: the solver's ExecutionTime from the end of the
     second step to the end of the run, over the steps in between. The
@@ -61,20 +63,23 @@ from fbald.parameters import set_parameters  # noqa: E402
 TEMPLATE = ROOT / "templates" / "fluidizedBed"
 RESULTS = HERE / "results"
 DT = 5e-6
-# name: (caseParameters, controlDict particleTracking)
+VIBRATING = dict(meshMotion="dynamicMotionSolverFvMesh", amplitude=20e-6)
+STILL = dict(meshMotion="dynamicMotionSolverFvMesh", amplitude=0)
+# name: (caseParameters, controlDict entries)
 CONFIGS = {
-    "static": (dict(meshMotion="staticFvMesh", amplitude=20e-6), "frozenMesh"),
-    "still": (dict(meshMotion="dynamicMotionSolverFvMesh", amplitude=0), "frozenMesh"),
-    "vibrating": (dict(meshMotion="dynamicMotionSolverFvMesh", amplitude=20e-6),
-                  "frozenMesh"),
-    "still, movingMesh tracking": (dict(meshMotion="dynamicMotionSolverFvMesh",
-                                        amplitude=0), "movingMesh"),
-    "vibrating, movingMesh tracking": (dict(meshMotion="dynamicMotionSolverFvMesh",
-                                            amplitude=20e-6), "movingMesh"),
+    "static": (dict(meshMotion="staticFvMesh", amplitude=20e-6), {}),
+    "still": (STILL, {}),
+    "vibrating": (VIBRATING, {}),
+    "vibrating, cellPointWeights moving": (VIBRATING, dict(cellPointWeights="moving")),
+    "still, movingMesh tracking": (STILL, dict(particleTracking="movingMesh")),
+    "vibrating, movingMesh tracking": (VIBRATING, dict(particleTracking="movingMesh")),
 }
 PERF_GROUPS = {
     "mesh motion solve": r"(displacementLaplacianFvMotionSolver|ultrasonicWallMotionSolver)::solve",
     "mesh geometry (fvMesh::movePoints)": r"fvMesh::movePoints",
+    "swept volumes (primitiveMesh::movePoints)": r"primitiveMesh::movePoints",
+    "cell-to-point weights renewed": r"volPointInterpolation::movePoints",
+    "GAMG agglomeration built": r"GAMGAgglomeration::New",
     "moving-mesh parcel position": r"particle::movingTetGeometry",
     "binnedCollision list builds": r"BinnedCollision<.*>::buildLists",
     "collisions (BinnedCollision::collide)": r"BinnedCollision<.*>::collide\b",
@@ -83,13 +88,13 @@ PERF_GROUPS = {
 
 
 def make_case(root: Path, name: str, steps: int, params: dict,
-              tracking: str, particles: int) -> Path:
+              control: dict, particles: int) -> Path:
     case = root / name.replace(",", "").replace(" ", "_")
     shutil.copytree(TEMPLATE, case)
     set_parameters(case, frequency=20e3, vibrationStart=0, deltaT=DT,
                    nParticles=particles,
                    endTime=steps * DT, writeInterval=steps * DT, **params)
-    set_control(case, particleTracking=tracking)
+    set_control(case, **control)
     cd = case / "system" / "controlDict"
     cd.write_text(cd.read_text() + "\nDebugSwitches { binnedCollision 1; }\n")
     run_app("blockMesh", case)
