@@ -8,7 +8,9 @@ its other bound, sub-steps per Hertz impact (collisionResolutionSteps);
 fluid steps per vibration period (also the coupling interval, below; run
 from two packing seeds); the mesh (nx, nz scaled); the particle count (the
 bed scaled in depth); the fluidization span; one-way against two-way
-coupling; k-epsilon and the pressure-gradient force; a second packing seed
+coupling; k-epsilon and the pressure-gradient force; the cloud's
+cell-to-point weights on the moving mesh (renewed, or those at rest); a
+second packing seed
 (the sample's own spread, the noise floor of every error). Each run
 records the solver's wall and CPU time and five numbers; its error is taken
 against the finest point of its own sweep:
@@ -157,6 +159,13 @@ def points(bed: str, reduced: bool = False) -> list[Point]:
                      {"simulationType": "laminar"}))
     out.append(Point("models", "laminar, no pressure-gradient force", "laminar",
                      {"simulationType": "laminar"}, edits=("no_pressure_gradient",)))
+    # the cloud's cell-to-point weights on the vibrating mesh: upstream
+    # renews them at every motion (the reference), the default keeps those
+    # of the mesh at rest
+    out.append(Point("cellPointWeights", "cell-to-point weights renewed at every motion",
+                     "moving", edits=("weights_moving",), reference=True))
+    out.append(Point("cellPointWeights", "cell-to-point weights of the mesh at rest (default)",
+                     "rest"))
     # the spread of a different (seeded) start: errors below it are noise
     out.append(Point(NOISE, "packing seed 1 (default)", 1, reference=True))
     out.append(Point(NOISE, "packing seed 2", 2, {"packingSeed": 2}))
@@ -231,6 +240,8 @@ def make_case(folder: Path, bed: str, point: Point) -> Path:
             if n != 1:
                 raise RuntimeError(f"{folder / CLOUD}: {n} ErgunWenYuDrag blocks, not 1")
             (folder / CLOUD).write_text(new)
+        elif e == "weights_moving":
+            _edit(folder / CONTROL, "cellPointWeights rest;", "cellPointWeights moving;")
         elif e.startswith("resolution:"):
             text = (folder / CLOUD).read_text()
             new, n = re.subn(r"collisionResolutionSteps \d+;",
