@@ -11,8 +11,11 @@ amplitude against the cell size near the plate's edges.
 Reference: upstream's renewed weights (OpenFOAM's volPointInterpolation on
 the moved mesh) in the same bed, same steps. The rest weights must change
 the parcels' velocities by much less than the velocities themselves, and by
-something: the switch must act.
+something: the switch must act. With displacementLaplacian, which renews the
+weights for its own use, the entry must change nothing.
 """
+import re
+
 import numpy as np
 import pytest
 
@@ -26,18 +29,25 @@ BED = dict(SMALL_BED, nParticles=200, amplitude=20e-6, frequency=20e3, deltaT=5e
            meshMotion="dynamicMotionSolverFvMesh")
 
 
+def run(case, weights, motion_solver=None):
+    set_control(case, cellPointWeights=weights)
+    if motion_solver:
+        dyn = case / "constant" / "dynamicMeshDict"
+        text, n = re.subn(r"^motionSolver\s+\w+;", f"motionSolver    {motion_solver};",
+                          dyn.read_text(), flags=re.M)
+        assert n == 1
+        dyn.write_text(text)
+    log = run_app("ultrasonicDPMFoam", case)
+    assert f"Cell-to-point weights on a moving mesh: {weights}" in log.read_text()
+    end = written_times(case)[-1]
+    return {f: cloud_field(case, end, f) for f in ("U", "positions")}
+
+
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     root = tmp_path_factory.mktemp("cellPointWeights")
-    out = {}
-    for weights in ("rest", "moving"):
-        case = bed_case(root / weights, **BED)
-        set_control(case, cellPointWeights=weights)
-        log = run_app("ultrasonicDPMFoam", case)
-        assert f"Cell-to-point weights on a moving mesh: {weights}" in log.read_text()
-        end = written_times(case)[-1]
-        out[weights] = {f: cloud_field(case, end, f) for f in ("U", "positions")}
-        out["d"] = float(parameters(case)["dParticle"])
+    out = {w: run(bed_case(root / w, **BED), w) for w in ("rest", "moving")}
+    out["d"] = float(parameters(root / "rest")["dParticle"])
     return out
 
 
@@ -62,3 +72,13 @@ def test_rest_weights_keep_the_parcel_positions(runs):
     print(f"largest position difference {shift.max():.2e} m = {shift.max() / travel:.1e}"
           f" of the rms travel, {shift.max() / runs['d']:.1e} d")
     assert shift.max() < 1e-3 * travel
+
+
+def test_displacement_laplacian_renews_the_weights_anyway(tmp_path):
+    """displacementLaplacian interpolates its cell motion with
+    volPointInterpolation itself, so the weights are renewed at every motion
+    and the entry changes nothing: both runs are the same to the last bit."""
+    out = {w: run(bed_case(tmp_path / w, **BED), w, "displacementLaplacian")
+           for w in ("rest", "moving")}
+    for f in ("U", "positions"):
+        assert np.array_equal(out["rest"][f], out["moving"][f]), f

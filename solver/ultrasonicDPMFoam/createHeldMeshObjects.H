@@ -15,6 +15,9 @@
 //           cell), near the plate's edges.
 //   moving  upstream: volPointInterpolation renews its boundary addressing
 //           and its weights at every mesh motion.
+// displacementLaplacian interpolates its cell motion to the points with
+// volPointInterpolation, so with it the weights are renewed at every motion
+// whatever this entry says.
 const word cellPointWeights
 (
     runTime.controlDict().lookupOrDefault<word>("cellPointWeights", "rest")

@@ -17,7 +17,9 @@ Description
     owned by the registry as before. Only objects the registry owns are
     held; a name not found is skipped (the object is then built on demand
     as usual). After a topology change the held objects no longer fit the
-    mesh: discard() deletes them instead, and they are built anew.
+    mesh: discard() deletes them instead, and they are built anew. An object
+    that the motion itself built again under the same name replaces the
+    held one.
 
 \*---------------------------------------------------------------------------*/
 
@@ -73,8 +75,17 @@ public:
     {
         for (regIOobject* obj : held_)
         {
-            obj->checkIn();
-            obj->store();
+            if (db_.found(obj->name()))
+            {
+                // Built again during the motion (displacementLaplacian asks
+                // for volPointInterpolation): the new one stands
+                delete obj;
+            }
+            else
+            {
+                obj->checkIn();
+                obj->store();
+            }
         }
     }
 };
