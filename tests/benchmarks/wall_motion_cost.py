@@ -8,7 +8,7 @@ Method
     20 mm, 15 x 2 x 100 cells, 1000 particles, JKR pair model and
     wallHertzMindlin, binnedCollision with Cartesian sub-cycles), 20 kHz,
     deltaT = 5e-6 s (10 steps per period), the vibration on from t = 0,
-    five configurations:
+    six configurations:
       static   staticFvMesh (the wall never moves);
       still    dynamicMotionSolverFvMesh (ultrasonicWallMotion) with A = 0:
                the mesh is "changing" in every step (geometry, swept
@@ -19,8 +19,9 @@ Method
     on the start-of-step mesh held still) and movingMesh (upstream's
     moving-tet tracking), and the vibrating one also with cellPointWeights
     moving (upstream: the cloud's cell-to-point weights renewed at every
-    motion; the default keeps those of the mesh at rest). The cost per DEM sub-cycle separates the wall's
-    effect on the sub-cycle count (a wall impact at 2 pi f A is shorter).
+    motion; the default keeps those of the mesh at rest). The cost per DEM
+    sub-cycle separates the wall's effect on the sub-cycle count (a wall
+    impact at 2 pi f A is shorter).
     Cost per fluid step: the solver's ExecutionTime from the end of the
     second step to the end of the run, over the steps in between. The
     configurations run in turn, repeats times round (so a slow spell of the
