@@ -9,8 +9,10 @@ Method
     step 5e-6 s (10 steps per period at 20 kHz), JKR pair model,
     binnedCollision. Three configurations, as the paper case's phases:
       static     staticFvMesh (the library's base case);
-      still      dynamicMotionSolverFvMesh, wall at rest (a vibrating case
-                 before its vibrationStart, 0 to 0.5 s of the paper case);
+      still      dynamicMotionSolverFvMesh, A = 0 from t = 0 (the moving
+                 mesh's own cost; before its vibrationStart a vibrating case
+                 does not move the mesh, so 0 to 0.5 s of the paper case
+                 costs a static step);
       vibrating  dynamicMotionSolverFvMesh, 20 um at 20 kHz (0.5 to 0.7 s).
     Ranks are laid out by fbald.decomposition (2 ranks: split in x, each
     holds about half of the bed). The cost of a step is the difference
@@ -276,8 +278,10 @@ def project(rows: list[dict]) -> tuple[list[dict], list[str]]:
     steps_vib = round((PAPER["end"] - PAPER["vibration_start"]) / PAPER["dt"])
     phases = {  # case: [(config, fluid steps)]
         "base (static mesh, 0.7 s)": [("static", steps_total)],
-        "vibrating case (moving mesh; still to 0.5 s, vibrating to 0.7 s)":
-            [("still", steps_total - steps_vib), ("vibrating", steps_vib)],
+        # the solver leaves the mesh unmoved until the wall starts
+        # (moveMesh.H), so the fluidization before it costs a static step
+        "vibrating case (static mesh to 0.5 s, vibrating to 0.7 s)":
+            [("static", steps_total - steps_vib), ("vibrating", steps_vib)],
     }
     for case, parts in phases.items():
         if not all((c, 1) in by and (c, 2) in by for c, _ in parts):
@@ -359,7 +363,8 @@ def write(rows: list[dict], proj: list[dict], notes: list[str], args) -> None:
         lines += ["", "## Projected time of the paper case (43,000 particles, 0.7 s)", "",
                   "Cost = fluid steps x 43,000 particles x the measured DEM sub-cycles per step "
                   "x the measured 1-rank CPU time per particle-DEM-step of the matching "
-                  "configuration (static; still and vibrating for a vibrating case). "
+                  "configuration (static; static before the wall starts and vibrating after it for a "
+                  "vibrating case). "
                   + " ".join(notes) + ".", "",
                   "- **A (efficiency held)**: the 2-rank parallel efficiency measured here holds "
                   "at 16 and 64 cores.",
