@@ -8,8 +8,9 @@
 // controlDict cellPointWeights chooses the weights with which the cloud's
 // cellPoint interpolation takes the gas velocity to the mesh points:
 //   rest    (default) the inverse-distance weights of the mesh as it was
-//           when they were first made (at rest, before the wall starts),
-//           kept over the motion. Where the mesh translates with the plate
+//           when the cloud first asked for them (at rest when the wall
+//           starts after the run's first step; on a restart, the restart's
+//           mesh), kept over the motion. Where the mesh translates with the plate
 //           they are exact; elsewhere the cell centres move against the
 //           points by at most the amplitude (maxCellFraction of the wall
 //           cell), near the plate's edges.
