@@ -146,6 +146,34 @@ def test_coordination_number_agrees(runs):
     assert abs(cn_p - cn_s) < bound, (cn_s, cn_p, bound)
 
 
+def contact_set(proc, ids, records):
+    """The contact pairs as a set of ((origProcId, origId), (origProcId, origId))."""
+    pairs = contacts_from_records(proc, ids, records)
+    key = list(zip(proc.tolist(), ids.tolist()))
+    return {tuple(sorted((key[i], key[j]))) for i, j in pairs}
+
+
+def test_reconstructed_case_reads_the_ranks_records(runs):
+    """reconstructPar leaves the collision records out of the case folder;
+    read_cloud of the case takes them from the processor folders, so the
+    reconstructed snapshot has exactly the contacts of the two ranks."""
+    _, parallel = runs
+    times = second_half(parallel, parallel / "processor0")
+    for t in times:
+        folder = parallel / t / "lagrangian" / readers.CLOUD
+        assert not (folder / "collisionRecordsPairOrigIdOfOther").exists()
+        whole = readers.read_cloud(parallel, t)
+        assert whole.records is not None, t
+        ranks = rank_clouds(parallel, t)
+        proc = np.concatenate([c.particles.origProcId.to_numpy() for c in ranks])
+        ids = np.concatenate([c.particles.origId.to_numpy() for c in ranks])
+        expect = contact_set(proc, ids, [r for c in ranks for r in c.records])
+        got = contact_set(whole.particles.origProcId.to_numpy(),
+                          whole.particles.origId.to_numpy(), whole.records)
+        assert got == expect, t
+    assert len(expect) > 0, "the test needs contacts"
+
+
 @pytest.fixture(scope="module")
 def elutriating_parallel(tmp_path_factory):
     """test_base_case's short column at 0.4 m/s, on 2 ranks: particles cross

@@ -154,14 +154,55 @@ def read_cloud(case: Path | str, time: str, cloud: str = CLOUD) -> Cloud:
     particles = pd.DataFrame({"x": pos[:, 0], "y": pos[:, 1], "z": pos[:, 2], "d": d,
                               "Ux": U[:, 0], "Uy": U[:, 1], "Uz": U[:, 2],
                               "origProcId": origProc, "origId": origId})
-    records = None
-    ids, procs = folder / "collisionRecordsPairOrigIdOfOther", folder / "collisionRecordsPairOrigProcOfOther"
-    if ids.is_file() and procs.is_file():
-        other_id, other_proc = read_list_of_lists(ids), read_list_of_lists(procs)
-        if len(other_id) != n or len(other_proc) != n:
-            raise ReadError(f"{folder}: collision records for {len(other_id)} of {n} particles")
-        records = [np.column_stack([p, i]) for p, i in zip(other_proc, other_id)]
+    records = _records(folder, n)
+    if records is None:
+        # reconstructPar leaves the records out of the case folder; the
+        # processor folders of a parallel run keep them
+        by_particle = _processor_records(Path(case), str(time), cloud)
+        keys = list(zip(origProc.tolist(), origId.tolist()))
+        if by_particle is not None and all(k in by_particle for k in keys):
+            records = [by_particle[k] for k in keys]
     return Cloud(float(time), particles, records)
+
+
+_RECORD_IDS = "collisionRecordsPairOrigIdOfOther"
+_RECORD_PROCS = "collisionRecordsPairOrigProcOfOther"
+
+
+def _records(folder: Path, n: int) -> list[np.ndarray] | None:
+    """Pair collision records of the n particles of a cloud folder, or None
+    where the folder holds none."""
+    ids, procs = folder / _RECORD_IDS, folder / _RECORD_PROCS
+    if not (ids.is_file() and procs.is_file()):
+        return None
+    other_id, other_proc = read_list_of_lists(ids), read_list_of_lists(procs)
+    if len(other_id) != n or len(other_proc) != n:
+        raise ReadError(f"{folder}: collision records for {len(other_id)} of {n} particles")
+    return [np.column_stack([p, i]) for p, i in zip(other_proc, other_id)]
+
+
+def _processor_records(case: Path, time: str, cloud: str) -> dict | None:
+    """The pair records of a decomposed run at one time, by (origProcId,
+    origId) of the particle holding them, from its processor* folders; None
+    when the case has no processor folders or one lacks the time. A rank
+    that holds no particle writes no cloud folder."""
+    folders = sorted(p for p in case.glob("processor*") if p.is_dir() and p.name[9:].isdigit())
+    if not folders:
+        return None
+    out = {}
+    for proc in folders:
+        if not (proc / time).is_dir():
+            return None
+        folder = proc / time / "lagrangian" / cloud
+        if not (folder / "origId").is_file():
+            continue
+        origId = read_list(folder / "origId").astype(np.int64)
+        origProc = read_list(folder / "origProcId").astype(np.int64)
+        records = _records(folder, len(origId))
+        if records is None:
+            return None
+        out.update(zip(zip(origProc.tolist(), origId.tolist()), records))
+    return out
 
 
 # --------------------------------------------------------------- mesh and cell fields
