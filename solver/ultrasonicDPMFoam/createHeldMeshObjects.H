@@ -10,10 +10,10 @@
 //   rest    (default) the inverse-distance weights of the mesh as it was
 //           when the cloud first asked for them (at rest when the wall
 //           starts after the run's first step; on a restart, the restart's
-//           mesh), kept over the motion. Where the mesh translates with the plate
-//           they are exact; elsewhere the cell centres move against the
-//           points by at most the amplitude (maxCellFraction of the wall
-//           cell), near the plate's edges.
+//           mesh), kept over the motion. Where the mesh translates with the
+//           plate they are exact; elsewhere the cell centres move against
+//           the points by at most the amplitude (maxCellFraction of the
+//           wall cell), near the plate's edges.
 //   moving  upstream: volPointInterpolation renews its boundary addressing
 //           and its weights at every mesh motion.
 // displacementLaplacian interpolates its cell motion to the points with
