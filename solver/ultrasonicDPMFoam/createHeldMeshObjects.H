@@ -2,8 +2,8 @@
 //
 // The GAMG agglomeration is always kept: it is a coarsening pattern only,
 // and any pattern solves the same equations to the same tolerance. The
-// face-area pairing of the mesh at rest also converges in fewer
-// iterations on the vibrating mesh than a fresh pairing every step.
+// face-area pairing kept from the first pressure solve also converges in
+// fewer iterations on the vibrating mesh than a fresh pairing every step.
 //
 // controlDict cellPointWeights chooses the weights with which the cloud's
 // cellPoint interpolation takes the gas velocity to the mesh points:
