@@ -19,6 +19,12 @@ class FoamError(RuntimeError):
     """An OpenFOAM application failed; the message carries the log's tail."""
 
 
+def processor_folders(case: Path | str) -> list[Path]:
+    """The processor<N> folders of a decomposed case (decomposePar's), sorted."""
+    return sorted(p for p in Path(case).glob("processor*")
+                  if p.is_dir() and p.name[9:].isdigit())
+
+
 def foam_command(command: str, cwd: Path | str | None = None,
                  timeout: float | None = None) -> subprocess.CompletedProcess:
     """Run a shell command line with the project environment sourced."""

@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 from .decomposition import DecompositionError, write_decomposition
-from .foam import ROOT, FoamError, foam_env, run_app
+from .foam import ROOT, FoamError, foam_env, processor_folders, run_app
 from .parameters import read_parameters
 
 SOLVER = "ultrasonicDPMFoam"
@@ -59,7 +59,7 @@ def time_dirs(folder: Path) -> list[float]:
 
 def processor_count(case: Path) -> int:
     """How many processor* folders (decomposePar's) the case holds."""
-    return sum(1 for p in case.glob("processor*") if p.is_dir() and p.name[9:].isdigit())
+    return len(processor_folders(case))
 
 
 def latest_time(case: Path, nprocs: int = 1) -> float:

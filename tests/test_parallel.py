@@ -52,12 +52,17 @@ def rank_clouds(case, t):
     return [readers.read_cloud(case / f"processor{k}", t) for k in range(RANKS)]
 
 
+def joined(clouds):
+    """(origProcId, origId, pair records) of the particles of several clouds."""
+    proc = np.concatenate([c.particles.origProcId.to_numpy() for c in clouds])
+    ids = np.concatenate([c.particles.origId.to_numpy() for c in clouds])
+    return proc, ids, [r for c in clouds for r in c.records]
+
+
 def whole_cloud(case, t, parallel):
     """(origProcId, origId) of every particle and its mean coordination number."""
     clouds = rank_clouds(case, t) if parallel else [readers.read_cloud(case, t)]
-    proc = np.concatenate([c.particles.origProcId.to_numpy() for c in clouds])
-    ids = np.concatenate([c.particles.origId.to_numpy() for c in clouds])
-    records = [r for c in clouds for r in c.records]
+    proc, ids, records = joined(clouds)
     cn = coordination_numbers(contacts_from_records(proc, ids, records), len(ids))
     return proc, ids, cn.mean()
 
@@ -164,13 +169,8 @@ def test_reconstructed_case_reads_the_ranks_records(runs):
         assert not (folder / "collisionRecordsPairOrigIdOfOther").exists()
         whole = readers.read_cloud(parallel, t)
         assert whole.records is not None, t
-        ranks = rank_clouds(parallel, t)
-        proc = np.concatenate([c.particles.origProcId.to_numpy() for c in ranks])
-        ids = np.concatenate([c.particles.origId.to_numpy() for c in ranks])
-        expect = contact_set(proc, ids, [r for c in ranks for r in c.records])
-        got = contact_set(whole.particles.origProcId.to_numpy(),
-                          whole.particles.origId.to_numpy(), whole.records)
-        assert got == expect, t
+        expect = contact_set(*joined(rank_clouds(parallel, t)))
+        assert contact_set(*joined([whole])) == expect, t
     assert len(expect) > 0, "the test needs contacts"
 
 

@@ -19,6 +19,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..foam import processor_folders
+
 CLOUD = "kinematicCloud"
 _HEADER_END = re.compile(r"FoamFile\s*\{.*?\}", re.S)
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
@@ -186,7 +188,7 @@ def _processor_records(case: Path, time: str, cloud: str) -> dict | None:
     origId) of the particle holding them, from its processor* folders; None
     when the case has no processor folders or one lacks the time. A rank
     that holds no particle writes no cloud folder."""
-    folders = sorted(p for p in case.glob("processor*") if p.is_dir() and p.name[9:].isdigit())
+    folders = processor_folders(case)
     if not folders:
         return None
     out = {}
