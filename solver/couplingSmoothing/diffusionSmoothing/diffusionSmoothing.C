@@ -25,6 +25,7 @@ License
 #include "fvmLaplacian.H"
 #include "fvcLaplacian.H"
 #include "zeroGradientFvPatchFields.H"
+#include "boundedEntry.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -38,35 +39,6 @@ namespace couplingSmoothings
 }
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-// A positive entry of the coefficients, FatalIOError naming it otherwise
-Foam::scalar readPositive
-(
-    const Foam::dictionary& dict,
-    const Foam::word& name,
-    const Foam::scalar upper
-)
-{
-    const Foam::scalar value(dict.get<Foam::scalar>(name));
-
-    if (!(value > 0 && value <= upper))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry " << name << " = " << value
-            << " is out of range; allowed: 0 < " << name << " <= " << upper
-            << Foam::exit(Foam::FatalIOError);
-    }
-
-    return value;
-}
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::couplingSmoothings::diffusion::diffusion
@@ -76,13 +48,13 @@ Foam::couplingSmoothings::diffusion::diffusion
 )
 :
     couplingSmoothing(mesh, dict),
-    bandwidth_(readPositive(coeffs_, "bandwidth", 1)),
+    bandwidth_(readBounded(coeffs_, "bandwidth", 0, false, 1, true)),
     implicit_(false),
     nSteps_(coeffs_.getOrDefault<label>("nSteps", 8)),
     stepFraction_
     (
         coeffs_.found("stepFraction")
-      ? readPositive(coeffs_, "stepFraction", 1)
+      ? readBounded(coeffs_, "stepFraction", 0, false, 1, true)
       : 0.5
     ),
     solverControls_()
@@ -116,7 +88,7 @@ Foam::couplingSmoothings::diffusion::diffusion
     (
         "tolerance",
         coeffs_.found("tolerance")
-      ? readPositive(coeffs_, "tolerance", 1e-3)
+      ? readBounded(coeffs_, "tolerance", 0, false, 1e-3, true)
       : 1e-14
     );
     solverControls_.add("relTol", 0.0);
