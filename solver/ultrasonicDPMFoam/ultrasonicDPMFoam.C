@@ -24,17 +24,19 @@ Group
     fbald solvers
 
 Description
-    Transient CFD-DEM solver for a cohesive particle bed in incompressible
-    gas, with a moving (vibrating) wall.
+    Transient CFD-DEM solver for a cohesive particle bed in a gas, with a
+    moving (vibrating) wall. The gas is incompressible or barotropic
+    (constant/gasProperties, libfbaldGasCompressibility).
 
     Derived from OpenFOAM v1912's DPMDyMFoam: a dynamic mesh carries the
     wall motion into the gas, one kinematic colliding cloud carries the
     particles, and the gas equations carry the cloud's volume fraction.
-    The fields, the pressure corrector and the flux correction are
-    upstream's files (createFields.H, pEqn.H, createUcf.H, correctPhic.H),
-    included unchanged from the source tree. The momentum predictor is the
-    project's own UcEqn.H (the explicit forces weighted on the faces as the
-    pressure gradient is); this file carries the time loop, so that the
+    The fields and the flux correction are upstream's files
+    (createFields.H, createUcf.H, correctPhic.H), included unchanged from
+    the source tree. The momentum predictor is the project's own UcEqn.H
+    (the explicit forces weighted on the faces as the pressure gradient
+    is), and so is the pressure corrector pEqn.H (with the gas model's
+    storage term for a compressible gas); this file carries the time loop, so that the
     project's pieces (the cohesive-contact and vibrating-wall libraries, the
     DEM step guard) hook in at the right place.
 
@@ -62,6 +64,7 @@ Usage
 #include "ultrasonicWallDisplacementPointPatchVectorField.H"
 #include "meshObjectHold.H"
 #include "couplingSmoothing.H"
+#include "gasCompressibility.H"
 
 // Upstream's createFields.H names the cloud type through this macro: the
 // colliding cloud with Cartesian DEM sub-cycles (cartesianSubCycles)
@@ -73,8 +76,9 @@ int main(int argc, char *argv[])
 {
     argList::addNote
     (
-        "CFD-DEM of a cohesive particle bed in incompressible gas"
-        " with a vibrating wall (fbald, derived from DPMDyMFoam)."
+        "CFD-DEM of a cohesive particle bed in an incompressible or"
+        " barotropic gas with a vibrating wall (fbald, derived from"
+        " DPMDyMFoam)."
     );
     argList::addOption
     (
@@ -95,6 +99,7 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "createUcf.H"
     #include "createCouplingSmoothing.H"
+    #include "createGas.H"
     #include "initContinuityErrs.H"
 
     // Stokes flow: the turbulence model holds only the near-wall distance
@@ -114,6 +119,8 @@ int main(int argc, char *argv[])
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        #include "acousticCourantNo.H"
 
         continuousPhaseTransport.correct();
         muc = rhoc*continuousPhaseTransport.nu();
@@ -174,6 +181,11 @@ int main(int argc, char *argv[])
             }
 
             #include "correctTurbulence.H"
+        }
+
+        if (gas.compressible())
+        {
+            #include "gasMassBalance.H"
         }
 
         // The cloud's positions file is evaluated as its tracking was: on

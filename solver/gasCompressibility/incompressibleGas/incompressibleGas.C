@@ -1,0 +1,77 @@
+/*---------------------------------------------------------------------------*\
+    fbald: ultrasonic-vibration-assisted fluidized-bed CFD-DEM
+-------------------------------------------------------------------------------
+License
+    This file is part of fbald.
+
+    fbald is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    fbald is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with fbald.  If not, see <http://www.gnu.org/licenses/>.
+\*---------------------------------------------------------------------------*/
+
+#include "incompressibleGas.H"
+#include "fvMatrices.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace gasCompressibilities
+{
+    defineTypeNameAndDebug(incompressible, 0);
+    addToRunTimeSelectionTable(gasCompressibility, incompressible, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::gasCompressibilities::incompressible::incompressible
+(
+    const fvMesh& mesh,
+    const dictionary& dict
+)
+:
+    gasCompressibility(mesh, dict)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::volScalarField>
+Foam::gasCompressibilities::incompressible::relativeDensity
+(
+    const volScalarField& p
+) const
+{
+    return tmp<volScalarField>::New
+    (
+        IOobject("rhoByRho0", p.time().timeName(), p.mesh()),
+        p.mesh(),
+        dimensionedScalar("one", dimless, 1.0)
+    );
+}
+
+
+Foam::tmp<Foam::fvScalarMatrix>
+Foam::gasCompressibilities::incompressible::storage
+(
+    const volScalarField& alphac,
+    volScalarField& p
+) const
+{
+    return tmp<fvScalarMatrix>::New(p, dimVolume/dimTime);
+}
+
+
+// ************************************************************************* //
