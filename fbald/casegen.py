@@ -30,7 +30,7 @@ SCENE = "scene.txt"
 FIDELITIES = ("smoke", "quick", "paper")
 NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 GENERATOR_KEYS = {"template": str, "default_fidelity": str, "stepsPerPeriod": int,
-                  "simulationType": str}
+                  "simulationType": str, "gasModel": str}
 
 
 class CaseGenError(RuntimeError):
@@ -61,6 +61,9 @@ def load_library(path: Path | str = LIBRARY) -> dict:
     if gen.get("simulationType", "auto") not in ("auto", "laminar", "RAS"):
         raise CaseGenError(f"generator.simulationType = {gen['simulationType']!r}: "
                            "must be one of auto, laminar, RAS")
+    if gen.get("gasModel", "auto") not in ("auto", "incompressible", "barotropic"):
+        raise CaseGenError(f"generator.gasModel = {gen['gasModel']!r}: "
+                           "must be one of auto, incompressible, barotropic")
     if gen.get("default_fidelity", "quick") not in FIDELITIES:
         raise CaseGenError(f"generator.default_fidelity = {gen['default_fidelity']!r}: "
                            f"must be one of {', '.join(FIDELITIES)}")
@@ -124,6 +127,10 @@ def case_parameters(lib: dict, library_path: Path, name: str, fidelity: str) -> 
         p["simulationType"] = "laminar"   # for scene to evaluate the rest
         checks.check(p)
         p["simulationType"] = scene.simulation_type(p) if sim == "auto" else sim
+    gas = gen.get("gasModel", "auto")
+    if "gasModel" not in lib["cases"][name] and "gasModel" not in fid:
+        checks.check(p)
+        p["gasModel"] = scene.gas_model(p) if gas == "auto" else gas
     checks.check(p)
     return p
 

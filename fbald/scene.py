@@ -30,6 +30,7 @@ MIN_STEPS_PER_PERIOD = 10
 MAX_DEM_RAYLEIGH = 0.3   # the solver's maxDEMRayleighRatio default
 HELMHOLTZ_COMPACT = 0.3  # k Lz below which the column's gas moves as one (incompressible)
 ACOUSTIC_ERROR = 0.10    # measured incompressible error (at f) that is still adequate
+PRANDTL = 0.72           # nitrogen's Prandtl number, for its thermal diffusivity
 
 
 @dataclass
@@ -123,6 +124,9 @@ def choices(p: dict) -> list[Choice]:
                       f"{p['Uinlet']/x['c']:.1g}"))
     if vib:
         out.append(acoustics(p, n["He"].value, x["wavelength"]))
+    out.append(gas(p, n["He"].value if vib else 0.0))
+    if vib:
+        out.append(polytropic(p))
     cc = n["Cc"].value
     out.append(Choice("drag", "slip correction matters" if cc - 1 > SLIP_MATTERS else "continuum drag",
                       f"Kn = {n['Kn'].value:.2g}, Cc = {cc:.3g}: continuum drag overestimates the "
@@ -198,6 +202,50 @@ def acoustics(p: dict, he: float, wavelength: float, table=None) -> Choice:
                + (f", {fixed['dp_ratio']:.3g} x with a fixed-pressure outlet" if fixed else "")
                + f"); limit {ACOUSTIC_ERROR:.0%}")
     return Choice("acoustics", choice, f"{head}; {where}: {verdict}")
+
+
+def gas(p: dict, he: float) -> Choice:
+    """The gas model: barotropic where the column is not acoustically compact
+    (the pressure signal, Fig. 4a, needs the sound's travel), else
+    incompressible."""
+    if p["amplitude"] > 0 and he >= HELMHOLTZ_COMPACT:
+        return Choice("gas model", "barotropic",
+                      f"k Lz = {he:.2g} >= {HELMHOLTZ_COMPACT:g}: the wall's sound takes "
+                      f"{he / (2 * math.pi):.2g} of a period to cross the column and rings in it; "
+                      "an incompressible gas makes the column move as one and overstates the "
+                      "pressure swing (tests/benchmarks/results/compressible_gas.md); "
+                      "gasModel incompressible stays selectable")
+    why = ("no wall motion: the gas speeds are ~Uinlet and the pressure follows the bed's "
+           "weight" if p["amplitude"] <= 0 else
+           f"k Lz = {he:.2g} < {HELMHOLTZ_COMPACT:g}: the column is compact, its gas moves as one")
+    return Choice("gas model", "incompressible", why)
+
+
+def thermal_depth(p: dict) -> float:
+    """Thermal penetration depth sqrt(2 alpha / omega) of the gas at the wall
+    frequency; the thermal diffusivity k / (rho cp) is nu / Pr."""
+    rho = p["pGas"] / (p["RGas"] * p["TGas"])
+    alpha = p["muGas"] / (PRANDTL * rho)
+    return math.sqrt(2 * alpha / (2 * math.pi * p["frequency"]))
+
+
+def polytropic(p: dict) -> Choice:
+    """The barotropic gas's polytropic index: adiabatic (gamma) where the sound
+    lives in free gas wider than the thermal penetration depth; the bed's gas
+    (pores of ~d) would be isothermal, but it holds little of the column."""
+    delta = thermal_depth(p)
+    return Choice("polytropic index", f"gamma = {p['gammaGas']:g} (adiabatic)",
+                  f"thermal penetration depth {delta*1e3:.2g} mm at {p['frequency']/1e3:g} kHz "
+                  f"against the column's {p['Lx']*1e3:.3g} mm width: the free gas above the bed, "
+                  "where the sound travels, cannot exchange heat within a period; in the bed the "
+                  f"pores (~{p['dParticle']*1e6:.3g} um) are much narrower, isothermal there "
+                  "(polytropicIndex 1)")
+
+
+def gas_model(p: dict) -> str:
+    """The gas model the numbers pick: 'incompressible' or 'barotropic'."""
+    n, _ = numbers(p)
+    return gas(p, n["He"].value).choice
 
 
 def simulation_type(p: dict) -> str:

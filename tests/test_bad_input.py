@@ -116,6 +116,12 @@ GENERATOR = [
      ["couplingSmoothing", "gaussian", "none, diffusion"]),
     ("zero smoothing bandwidth", (A, "smoothingBandwidth", "0.0"), [],
      ["smoothingBandwidth", "0.0", "(0, 20] particle diameters"]),
+    ("unknown gas model", (A, "gasModel", '"idealGas"'), [],
+     ["gasModel", "idealGas", "incompressible, barotropic"]),
+    ("polytropic index above 5/3", (A, "polytropicIndex", "1.8"), [],
+     ["polytropicIndex", "1.8", "[1, 1.66667]"]),
+    ("outlet far field of zero", (A, "outletFarField", "0.0"), [],
+     ["outletFarField", "0.0", "(0, inf) m"]),
     ("negative end time", ("fidelity.paper", "endTime", "-0.7"), ["--fidelity", "paper"],
      ["endTime", "-0.7", "(0, inf) s"]),
 ]

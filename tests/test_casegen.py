@@ -159,8 +159,8 @@ def test_template_writes_every_write_interval_at_a_small_step(tmp_path, deltaT):
 
 def test_cases_include_the_project_monitors():
     """The template's monitors are the files of postProcessing/, each
-    included by name (wallMotion is there to add by hand: it is for a
-    vibrating wall only), and each generated case includes the same."""
+    included by name (wallMotion and axisProbes are there to add by hand:
+    the vibrating wall's motion, and the sound along a gas-only column), and each generated case includes the same."""
     pattern = re.compile(r'#include "\$FBALD_ROOT/postProcessing/(\w+)"')
     sources = ("system/controlDict", "constant/kinematicCloudProperties")
     used = set(pattern.findall("".join((ROOT / "templates" / "fluidizedBed" / rel).read_text()
@@ -168,7 +168,7 @@ def test_cases_include_the_project_monitors():
     files = {p.name for p in (ROOT / "postProcessing").iterdir()
              if p.is_file() and "." not in p.name}
     assert used <= files
-    assert files - used == {"wallMotion"}
+    assert files - used == {"wallMotion", "axisProbes"}
     for name in NAMES:
         case = ROOT / "cases" / name
         assert set(pattern.findall("".join((case / rel).read_text() for rel in sources))) == used

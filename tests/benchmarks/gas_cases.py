@@ -11,6 +11,9 @@ the same mesh and the same ultrasonicWallDisplacement wall
 
 - ``incompressible``: the template itself with an empty cloud (no parcel
   injected), run by ultrasonicDPMFoam (the project's gas);
+- ``barotropic``: the template with an empty cloud and its barotropic gas
+  (the ideal gas linearized about pGas, n = gammaGas), run by
+  ultrasonicDPMFoam: the project's compressible gas;
 - ``compressible``: the template's mesh and wall motion with
   templates/compressibleGas on top (rhoPimpleFoam, nitrogen as a perfect
   gas at the bed's T, p and mu, the project's postProcessing/ monitors),
@@ -32,6 +35,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from fbald.foam import ROOT, run_app
 from fbald.parameters import read_parameters, set_parameters, write_parameters
 from fbald.post.acoustics import compressible, sound_speed
@@ -39,7 +44,7 @@ from fbald.post.acoustics import compressible, sound_speed
 BED = ROOT / "templates" / "fluidizedBed"
 GAS = ROOT / "templates" / "compressibleGas"
 
-MODELS = ("incompressible", "compressible")
+MODELS = ("incompressible", "compressible", "barotropic")
 OUTLETS = ("fixedValue", "waveTransmissive")
 
 #: Files the compressible case takes from the bed template: the mesh, the
@@ -71,6 +76,7 @@ class Setup:
     cfl: float = 0.5          # acoustic Courant number c dt/dx
     outlet: str = "fixedValue"
     steps_per_period: int | None = None   # instead of the acoustic step (the library's: 10)
+    time_scheme: str = "backward"         # of the barotropic gas (rhoPimpleFoam's: backward)
 
     def check(self) -> None:
         if not self.frequency > 0:
@@ -136,11 +142,21 @@ def build(dest: Path | str, model: str, setup: Setup) -> Path:
     if dest.exists():
         raise FileExistsError(f"{dest} exists")
     params = bed_parameters(setup)
-    if model == "incompressible":
+    if model in ("incompressible", "barotropic"):
         shutil.copytree(BED, dest, ignore=shutil.ignore_patterns("Allrun", "Allclean"))
         # the cloud stays active, as the solver always runs it, but holds no
         # parcel: its injector starts from no positions
         (dest / "constant" / "kinematicCloudPositions").write_text(EMPTY_POSITIONS)
+        if model == "barotropic":
+            base = read_parameters(BED)
+            params.update(gasModel="barotropic", polytropicIndex=base["gammaGas"])
+            add_monitor(dest, "axisProbes")
+            set_time_scheme(dest, setup.time_scheme)
+            if setup.outlet == "fixedValue":
+                # the template's barotropic outlet is waveTransmissive
+                pfile = dest / "0" / "p"
+                pfile.write_text(pfile.read_text().replace("#ifeq $gasModel barotropic",
+                                                           "#ifeq $gasModel none", 1))
     else:
         shutil.copytree(GAS, dest)
         for rel in SHARED:
@@ -149,6 +165,22 @@ def build(dest: Path | str, model: str, setup: Setup) -> Path:
     set_parameters(dest, **params)
     run_app("blockMesh", dest)
     return dest
+
+
+def add_monitor(case: Path, name: str) -> None:
+    """Add the project's postProcessing/<name> to the case's functions."""
+    control = case / "system" / "controlDict"
+    text = control.read_text()
+    entry = f'    {name} {{ #include "$FBALD_ROOT/postProcessing/{name}" }}'
+    control.write_text(text.replace("functions\n{", "functions\n{\n" + entry, 1))
+
+
+def set_time_scheme(case: Path, scheme: str) -> None:
+    if scheme not in ("Euler", "backward"):
+        raise ValueError(f"time scheme {scheme!r}: must be Euler or backward")
+    schemes = case / "system" / "fvSchemes"
+    schemes.write_text(schemes.read_text().replace("default         Euler;",
+                                                   f"default         {scheme};", 1))
 
 
 def solver_of(case: Path | str) -> str:
@@ -166,3 +198,116 @@ def run(case: Path | str) -> dict:
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return {"solver": app, "wall_s": wall, "cpu_s": cpu}
+
+
+# Closed column: the gas-only template case with every boundary a wall at
+# rest, for the sound speed and the mass of a compressible gas
+
+CLOSED_P = """FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       volScalarField;
+    object      p;
+}}
+dimensions      [0 2 -2 0 0 0 0];
+internalField   uniform {p0};
+boundaryField
+{{
+    ".*"
+    {{
+        type            fixedFluxPressure;
+        value           uniform {p0};
+    }}
+}}
+"""
+
+CLOSED_U = """FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       volVectorField;
+    object      U.gas;
+}
+dimensions      [0 1 -1 0 0 0 0];
+internalField   uniform (0 0 0);
+boundaryField
+{
+    // slip: the sound speed alone, without the walls' viscous layers
+    // (which slow a 1 mm pulse in the 3 mm column by about 1 %)
+    ".*"
+    {
+        type            slip;
+    }
+}
+"""
+
+PROBES = """FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      pulseProbes;
+}}
+type            probes;
+libs            ("libsampling.so");
+writeControl    timeStep;
+writeInterval   1;
+fields          (p);
+probeLocations
+(
+{points}
+);
+"""
+
+
+@dataclass
+class Pulse:
+    """A Gaussian pressure pulse in the closed column, the gas at rest."""
+    polytropic_index: float = 1.4
+    amplitude: float = 1.0        # Pa
+    centre: float = 5e-3          # m above the bottom
+    width: float = 1.5e-3         # standard deviation, m
+    probes: tuple = (9e-3, 16e-3)  # probe heights on the axis, m
+    end: float = 3.6e-5           # s
+    cfl: float = 0.25             # acoustic Courant number c dt/dz
+
+
+def closed_column(dest: Path | str, pulse: Pulse, time_scheme: str = "backward") -> Path:
+    """The template's column (ny = 1), closed and still, with a pressure
+    pulse: ultrasonicDPMFoam with the barotropic gas and an empty cloud."""
+    dest = Path(dest)
+    if dest.exists():
+        raise FileExistsError(f"{dest} exists")
+    shutil.copytree(BED, dest, ignore=shutil.ignore_patterns("Allrun", "Allclean"))
+    (dest / "constant" / "kinematicCloudPositions").write_text(EMPTY_POSITIONS)
+    p = read_parameters(dest)
+    c = math.sqrt(pulse.polytropic_index * p["RGas"] * p["TGas"])
+    dz = (p["Lz"] - p["vibratingHeight"]) / p["nzAbove"]
+    dt = pulse.cfl * dz / c
+    steps = math.ceil(pulse.end / dt)
+    set_parameters(dest, ny=1, gasModel="barotropic", polytropicIndex=pulse.polytropic_index,
+                   deltaT=pulse.end / steps, endTime=pulse.end, writeInterval=pulse.end)
+    p = read_parameters(dest)
+    rho = p["pGas"] / (p["RGas"] * p["TGas"])
+    p0 = p["pOutlet"] / rho
+    (dest / "0" / "U.gas").write_text(CLOSED_U)
+    (dest / "0" / "p").write_text(CLOSED_P.format(p0=p0))
+    x = p["Lx"] / 2
+    points = "\n".join(f"    ({x} {p['Ly'] / 2} {z})" for z in pulse.probes)
+    (dest / "system" / "pulseProbes").write_text(PROBES.format(points=points))
+    control = dest / "system" / "controlDict"
+    text = control.read_text()
+    text = text.replace("functions\n{", "functions\n{\n    pulseProbes { #include \"pulseProbes\" }", 1)
+    control.write_text(text)
+    set_time_scheme(dest, time_scheme)
+    run_app("blockMesh", dest)
+    run_app("postProcess", dest, "-func", "writeCellCentres", "-time", "0")
+    from foamlib import FoamFieldFile
+    z = np.asarray(FoamFieldFile(dest / "0" / "Cz").internal_field)
+    field = FoamFieldFile(dest / "0" / "p")
+    field.internal_field = p0 + pulse.amplitude / rho * np.exp(
+        -0.5 * ((z - pulse.centre) / pulse.width) ** 2)
+    for name in ("C", "Cx", "Cy", "Cz", "V"):
+        (dest / "0" / name).unlink(missing_ok=True)
+    return dest
