@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # This file is part of fbald (GNU General Public License v3 or later, LICENSE).
 """The smoke bed on 2 MPI ranks (fbald run -np 2: decomposePar, mpirun,
-reconstructPar) against the same bed run serially.
+reconstructPar) against the same bed run serially, with each gas model;
+and the barotropic gas's bed against the incompressible one (the wall is at
+rest, so the two gases must give the same bed).
 
 A parallel run is not bit-identical to a serial one (the linear solvers sum
 in another order, and the bed amplifies the difference), so the two are
@@ -37,17 +39,32 @@ K_CN = 3.0
 BATCHES = 10
 
 
+GASES = ("incompressible", "barotropic")
+
+
 @pytest.fixture(scope="module")
-def runs(tmp_path_factory):
-    """The template's smoke bed, written every 0.5 ms, serial and on 2 ranks."""
-    root = tmp_path_factory.mktemp("parallel")
-    serial, parallel = root / "serial", root / "parallel"
-    shutil.copytree(TEMPLATE, serial)
-    set_parameters(serial, writeInterval=5e-4)
-    shutil.copytree(serial, parallel)
-    run_case(serial)
-    fbald_run.run_case(parallel, nprocs=RANKS, progress=False)
-    return serial, parallel
+def bed_runs(tmp_path_factory):
+    """The template's smoke bed with a gas model, written every 0.5 ms,
+    serial and on 2 ranks (run on first use)."""
+    done = {}
+
+    def runs_of(gas):
+        if gas not in done:
+            root = tmp_path_factory.mktemp(f"parallel_{gas}")
+            serial, parallel = root / "serial", root / "parallel"
+            shutil.copytree(TEMPLATE, serial)
+            set_parameters(serial, writeInterval=5e-4, gasModel=gas)
+            shutil.copytree(serial, parallel)
+            run_case(serial)
+            fbald_run.run_case(parallel, nprocs=RANKS, progress=False)
+            done[gas] = (serial, parallel)
+        return done[gas]
+    return runs_of
+
+
+@pytest.fixture(scope="module", params=GASES)
+def runs(request, bed_runs):
+    return bed_runs(request.param)
 
 
 def rank_clouds(case, t):
@@ -153,6 +170,41 @@ def test_coordination_number_agrees(runs):
     assert cn_s > 0.05, "the test needs contacts"
     bound = K_CN * math.hypot(math.sqrt(2 * cn_s / n), math.sqrt(2 * cn_p / n))
     assert abs(cn_p - cn_s) < bound, (cn_s, cn_p, bound)
+
+
+def test_barotropic_gas_mass_balance_every_step(bed_runs):
+    """The barotropic gas's mass (alphac rho over the cells) changes by what
+    the inlet and outlet pass, at every step of the bed's run, serial and on
+    2 ranks, to the solver's tolerance: the log's step imbalance, a fraction
+    of the gas mass, under 1e-8."""
+    for case in bed_runs("barotropic"):
+        text = (case / "log.ultrasonicDPMFoam").read_text()
+        imbalance = np.array([float(line.rsplit("=", 1)[1]) for line in text.splitlines()
+                              if line.startswith("Gas mass = ")])
+        assert len(imbalance) == 1000
+        assert np.max(np.abs(imbalance)) < 1e-8, np.max(np.abs(imbalance))
+
+
+def test_barotropic_bed_at_rest_is_the_incompressible_bed(bed_runs):
+    """With the wall at rest (the limit of no vibration) the barotropic and
+    the incompressible gas give the same bed: serial runs of each, compared
+    as two realizations with the same bounds as serial against parallel
+    (pressure drop within K_DP standard errors, mean coordination number
+    within K_CN counting errors)."""
+    inc, baro = bed_runs("incompressible")[0], bed_runs("barotropic")[0]
+    means, errors = [], []
+    for case in (inc, baro):
+        t, dp = pressure_drop(case)
+        y = dp[t > 0.5 * read_parameters(case)["endTime"]]
+        means.append(y.mean())
+        errors.append(batch_standard_error(y))
+    assert abs(means[1] - means[0]) < K_DP * math.hypot(*errors), (means, errors)
+    n = int(read_parameters(inc)["nParticles"])
+    times = second_half(inc)
+    cn = [np.mean([whole_cloud(case, t, parallel=False)[2] for t in times]) for case in (inc, baro)]
+    bound = K_CN * math.hypot(*(math.sqrt(2 * c / n) for c in cn))
+    assert cn[0] > 0.05, "the test needs contacts"
+    assert abs(cn[1] - cn[0]) < bound, (cn, bound)
 
 
 def contact_set(proc, ids, records):

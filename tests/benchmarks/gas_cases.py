@@ -77,6 +77,7 @@ class Setup:
     outlet: str = "fixedValue"
     steps_per_period: int | None = None   # instead of the acoustic step (the library's: 10)
     time_scheme: str = "backward"         # of the barotropic gas (rhoPimpleFoam's: backward)
+    wall_heat: str = "isothermal"         # rhoPimpleFoam's walls: isothermal or adiabatic
 
     def check(self) -> None:
         if not self.frequency > 0:
@@ -90,6 +91,8 @@ class Setup:
             raise ValueError(f"cfl {self.cfl}: the acoustic Courant number must be in (0, 2]")
         if self.steps_per_period is not None and self.steps_per_period < 5:
             raise ValueError(f"steps_per_period {self.steps_per_period}: must be at least 5")
+        if self.wall_heat not in ("isothermal", "adiabatic"):
+            raise ValueError(f"wall_heat {self.wall_heat!r}: must be isothermal or adiabatic")
         if self.outlet not in OUTLETS:
             raise ValueError(f"outlet {self.outlet!r}: must be one of {', '.join(OUTLETS)}")
 
@@ -162,6 +165,16 @@ def build(dest: Path | str, model: str, setup: Setup) -> Path:
         for rel in SHARED:
             shutil.copy2(BED / rel, dest / rel)
         write_parameters(dest / "system" / "gasParameters", {"outletCondition": setup.outlet})
+        if setup.wall_heat == "adiabatic":
+            # no heat through the walls: the barotropic gas's physics (its
+            # sound loses energy to the walls' viscous layers only)
+            tfile = dest / "0" / "T"
+            text = tfile.read_text()
+            walls = '"(walls|vibratingWall)"\n    {\n        type            fixedValue;'
+            if walls not in text:
+                raise RuntimeError(f"{tfile}: no fixed-temperature walls to make adiabatic")
+            tfile.write_text(text.replace(walls, '"(walls|vibratingWall)"\n    {\n'
+                                                 '        type            zeroGradient;'))
     set_parameters(dest, **params)
     run_app("blockMesh", dest)
     return dest
@@ -173,6 +186,28 @@ def add_monitor(case: Path, name: str) -> None:
     text = control.read_text()
     entry = f'    {name} {{ #include "$FBALD_ROOT/postProcessing/{name}" }}'
     control.write_text(text.replace("functions\n{", "functions\n{\n" + entry, 1))
+
+
+FLUX_MONITOR = """type            surfaceFieldValue;
+libs            ("libfieldFunctionObjects.so");
+regionType      patch;
+name            {patch};
+operation       sum;
+fields          (phi.gas);
+writeFields     false;
+writeControl    timeStep;
+writeInterval   1;
+log             false;
+"""
+
+
+def add_flux_monitors(case: Path) -> None:
+    """inletFlux and outletFlux: the gas's volume flux through each (m3/s)."""
+    for patch in ("inlet", "outlet"):
+        (case / "system" / f"{patch}Flux").write_text(FLUX_MONITOR.format(patch=patch))
+        control = case / "system" / "controlDict"
+        control.write_text(control.read_text().replace(
+            "functions\n{", f'functions\n{{\n    {patch}Flux {{ #include "{patch}Flux" }}', 1))
 
 
 def set_time_scheme(case: Path, scheme: str) -> None:
