@@ -36,7 +36,8 @@ PAPER_PARTICLES = 43000
 PAPER_TIME = 0.7
 
 SPEED_HEAD = ["knob", "point", "wall (s)", "CPU (s)", "err Δp", "err bed height", "err mean CN",
-              "err P(CN=0)", "err agglomerate size", "largest error"]
+              "err P(CN=0)", "err agglomerate size", "err Δp at f", "err wall gas velocity at f",
+              "largest error"]
 
 
 def _fmt(v) -> str:

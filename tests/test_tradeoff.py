@@ -26,6 +26,19 @@ def test_errors_relative_and_absolute():
     assert math.isnan(rows[2]["error"])                         # knob b has no reference
 
 
+def test_amplitudes_count_where_a_row_has_them():
+    """The amplitudes at f enter the largest error where both rows have them;
+    a run without vibration (NaN) is judged on the other five."""
+    ref = dict(row("a", 1, 1, 10.0, 4.0), dp_amp=8.0, ux_wall_amp=2.0)
+    loud = dict(row("a", 2, 0, 5.0, 4.0), dp_amp=24.0, ux_wall_amp=2.2)
+    still = dict(row("a", 3, 0, 5.0, 3.0), dp_amp=math.nan, ux_wall_amp=math.nan)
+    rows = tradeoff.with_errors([ref, loud, still])
+    assert rows[1]["err_dp_amp"] == pytest.approx(2.0)          # |24 - 8| / 8
+    assert rows[1]["err_ux_wall_amp"] == pytest.approx(0.1)
+    assert rows[1]["error"] == pytest.approx(2.0)
+    assert math.isnan(rows[2]["err_dp_amp"]) and rows[2]["error"] == pytest.approx(0.25)
+
+
 def test_pareto_front_keeps_what_nothing_beats():
     rows = [dict(cpu_s=c, error=e) for c, e in
             [(1, 0.5), (2, 0.6), (3, 0.1), (4, 0.1), (5, 0.01), (0.5, math.nan)]]

@@ -4,7 +4,7 @@
 
 A row is one run: ``knob`` (the sweep), ``label``, ``value``, ``reference``
 (1 on the finest point of its knob), the solver's ``wall_s`` and ``cpu_s``
-and five measured numbers:
+and seven measured numbers:
 
 - ``steady_dp``: the pressure drop over the second half of the fluidization
   span, Pa;
@@ -23,7 +23,8 @@ import csv
 import math
 from pathlib import Path
 
-METRICS = ("steady_dp", "bed_height", "mean_cn", "p_cn0", "mean_agglomerate")
+METRICS = ("steady_dp", "bed_height", "mean_cn", "p_cn0", "mean_agglomerate",
+           "dp_amp", "ux_wall_amp")
 ABSOLUTE = {"p_cn0"}
 #: The knob whose spread (a second packing seed) is the noise floor
 NOISE = "noise"
@@ -45,9 +46,10 @@ def errors(row: dict, ref: dict) -> dict:
     """The errors of a row against its reference row."""
     out = {}
     for m in METRICS:
-        q, r = float(row[m]), float(ref[m])
+        q, r = float(row.get(m, math.nan)), float(ref.get(m, math.nan))
         out[f"err_{m}"] = abs(q - r) if m in ABSOLUTE or r == 0 else abs(q - r) / abs(r)
-    out["error"] = max(out.values())
+    finite = [v for v in out.values() if math.isfinite(v)]
+    out["error"] = max(finite) if finite else math.nan
     return out
 
 
@@ -77,7 +79,8 @@ def write_csv(path: Path | str, rows: list[dict]) -> None:
         w = csv.DictWriter(f, COLUMNS, extrasaction="ignore")
         w.writeheader()
         for r in rows:
-            w.writerow({k: (f"{r[k]:.6g}" if isinstance(r[k], float) else r[k]) for k in COLUMNS})
+            cells = {k: r.get(k, math.nan) for k in COLUMNS}
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in cells.items()})
 
 
 def read_csv(path: Path | str) -> list[dict]:
@@ -85,6 +88,6 @@ def read_csv(path: Path | str) -> list[dict]:
         rows = list(csv.DictReader(f))
     for r in rows:
         for k in NUMERIC:
-            r[k] = float(r[k])
+            r[k] = float(r.get(k) or "nan")
         r["reference"] = int(r["reference"])
     return rows

@@ -20,7 +20,16 @@ Method
                       real reactor's column continues into the freeboard and
                       the exhaust line, which return little of the sound);
       incompressible10 the incompressible gas at the library's step, 10 steps
-                      per period (what the case library runs).
+                      per period;
+      barotropic      ultrasonicDPMFoam with the project's barotropic gas
+                      (n = gamma, the waveTransmissive outlet, backward in
+                      time as rhoPimpleFoam), at the acoustic step: its
+                      error against rhoPimpleFoam is the linearization's and
+                      the energy equation's (the isothermal walls' heat
+                      loss), at the same discretization.
+    Then the barotropic gas at 10, 20 and 40 steps per period, Euler (the
+    library's scheme) and backward, against itself at the acoustic step:
+    the steps per period its pressure signal needs.
     At f the complex amplitude (least squares, with mean and trend) of:
     the inlet-outlet pressure difference (pressureDrop), the pressure at the
     mid near-wall probe, and the wall-normal velocity at the near-wall probes
@@ -64,16 +73,21 @@ RESULTS = HERE / "results"
 RUNS = (("incompressible", "incompressible", "fixedValue", None),
         ("fixedValue", "compressible", "fixedValue", None),
         ("waveTransmissive", "compressible", "waveTransmissive", None),
-        ("incompressible10", "incompressible", "fixedValue", 10))
+        ("incompressible10", "incompressible", "fixedValue", 10),
+        ("barotropic", "barotropic", "waveTransmissive", None))
+#: The barotropic gas's step study: steps per period and time schemes
+STEP_STUDY = ((10, 20, 40), ("Euler", "backward"))
 
 
 def run_frequency(root: Path, f: float, periods: int, analysed: int,
                   reuse: bool = False) -> tuple[list[dict], dict]:
     out, sig = [], {}
     cost = {}
-    for name, model, outlet, n in RUNS:
+    runs = list(RUNS) + [(f"barotropic{n}{scheme}", "barotropic", "waveTransmissive", n, scheme)
+                         for n in STEP_STUDY[0] for scheme in STEP_STUDY[1]]
+    for name, model, outlet, n, *scheme in runs:
         setup = cg.Setup(f, periods=periods, analysed=analysed, outlet=outlet,
-                         steps_per_period=n)
+                         steps_per_period=n, time_scheme=(scheme or ["backward"])[0])
         case = root / f"{name}_{f/1e3:g}kHz"
         done = case / "cost.json"
         if reuse and done.is_file():
@@ -102,12 +116,28 @@ def run_frequency(root: Path, f: float, periods: int, analysed: int,
         waves = acoustics.axis_waves(root / f"{name}_{f/1e3:g}kHz", f, setup.start)
         e.update(wave_speed=waves.speed, wave_damping=waves.attenuation,
                  reflection=waves.reflection)
+        # the project's barotropic gas against the same reference
+        b = acoustics.compare(sig["barotropic"], sig[name], f, setup.start)
+        ab = acoustics.amplitudes(sig["barotropic"], f, setup.start)
+        ac = acoustics.amplitudes(sig[name], f, setup.start)
+        e.update(dp_amp_baro_Pa=b["dp_amp_inc_Pa"],
+                 dp_error_baro=acoustics.relative_error(ab["dp"], ac["dp"]),
+                 p_wall_error_baro=acoustics.relative_error(ab["p_wall"], ac["p_wall"]),
+                 ux_wall_error_baro=b["ux_wall_error"])
+        # the barotropic gas's own step study, against it at the acoustic step
+        for n in STEP_STUDY[0]:
+            for scheme in STEP_STUDY[1]:
+                an = acoustics.amplitudes(sig[f"barotropic{n}{scheme}"], f, setup.start)
+                e[f"dp_error_baro{n}{scheme}"] = acoustics.relative_error(an["dp"], ab["dp"])
+                e[f"dp_ratio_baro{n}{scheme}"] = abs(an["dp"]) / abs(ab["dp"])
         row = dict(frequency_Hz=f, amplitude_m=setup.amplitude, outlet=name,
                    Lz_m=p["Lz"], wavelength_mm=wavelength * 1e3, helmholtz_kLz=he,
                    deltaT_s=p["deltaT"], steps=cost[name]["steps"], **e,
                    cpu_inc_s=cost["incompressible"]["cpu_s"],
                    wall_inc_s=cost["incompressible"]["wall_s"],
-                   cpu_comp_s=cost[name]["cpu_s"], wall_comp_s=cost[name]["wall_s"])
+                   cpu_comp_s=cost[name]["cpu_s"], wall_comp_s=cost[name]["wall_s"],
+                   cpu_baro_s=cost["barotropic"]["cpu_s"],
+                   cpu_baro10_s=cost["barotropic10Euler"]["cpu_s"])
         out.append(row)
     return out, sig
 
@@ -168,6 +198,44 @@ def write_md(rows: list[dict], path: Path, periods: int, analysed: int) -> None:
             f"| {r['wave_damping']:.3g} | {r['reflection']:.2f} | {r['steps']} "
             f"| {r['cpu_inc_s']:.0f} ({r['wall_inc_s']:.0f}) "
             f"| {r['cpu_comp_s']:.0f} ({r['wall_comp_s']:.0f}) |")
+    lines += [
+        "",
+        "The project's barotropic gas (ultrasonicDPMFoam, gasModel barotropic, n = gamma, "
+        "backward, the acoustic step) against each rhoPimpleFoam run: complex relative "
+        "differences at f. Against the waveTransmissive run (the same outlet) the difference is "
+        "the linearization's and the energy equation's: rhoPimpleFoam's isothermal walls also "
+        "take heat from the sound (Kirchhoff's thermal term, a third of the walls' damping), "
+        "which a barotropic gas has not.",
+        "",
+        "| f (kHz) | outlet | dp baro (Pa) | dp comp (Pa) | dp error | p wall error "
+        "| ux wall error | CPU baro (s) |",
+        "|" + "---|" * 8,
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['frequency_Hz']/1e3:g} | {r['outlet']} | {r['dp_amp_baro_Pa']:.3g} "
+            f"| {r['dp_amp_comp_Pa']:.3g} | {r['dp_error_baro']:.1%} "
+            f"| {r['p_wall_error_baro']:.1%} | {r['ux_wall_error_baro']:.1%} "
+            f"| {r['cpu_baro_s']:.0f} |")
+    steps, schemes = STEP_STUDY
+    lines += [
+        "",
+        "Steps per period the barotropic gas needs: the inlet-outlet pressure difference at f "
+        "at 10-40 steps per period against the barotropic gas at the acoustic step (complex "
+        "relative difference; in brackets the amplitude ratio). The library's scheme is Euler.",
+        "",
+        "| f (kHz) | acoustic steps / period | "
+        + " | ".join(f"{n} {sch}" for n in steps for sch in schemes) + " |",
+        "|" + "---|" * (2 + len(steps) * len(schemes)),
+    ]
+    for r in rows:
+        if r["outlet"] != "waveTransmissive":
+            continue
+        per = round(1 / (r["frequency_Hz"] * r["deltaT_s"]))
+        lines.append(
+            f"| {r['frequency_Hz']/1e3:g} | {per} | "
+            + " | ".join(f"{r[f'dp_error_baro{n}{sch}']:.1%} ({r[f'dp_ratio_baro{n}{sch}']:.2f})"
+                         for n in steps for sch in schemes) + " |")
     path.write_text("\n".join(lines) + "\n")
 
 
@@ -179,11 +247,13 @@ def figure(signals: dict, path: Path, periods: int, analysed: int) -> None:
     freqs = sorted(signals)
     fig, axes = plt.subplots(3, len(freqs), figsize=(4.2 * len(freqs), 9.6), squeeze=False)
     style = {"incompressible": "k-", "incompressible10": "C7:", "fixedValue": "C0-",
-             "waveTransmissive": "C3--"}
+             "waveTransmissive": "C3--", "barotropic": "C2-."}
     names = {"incompressible": "incompressible", "incompressible10":
-             "incompressible, 10 steps/period"}
+             "incompressible, 10 steps/period", "barotropic": "barotropic (ultrasonicDPMFoam)"}
     for j, f in enumerate(freqs):
         for name, s in signals[f].items():
+            if name not in style:
+                continue
             phase = s.time * f
             mid = int(np.argmin(np.abs(s.z_wall - np.median(s.z_wall))))
             label = names.get(name, f"compressible, {name}")

@@ -76,7 +76,6 @@ def points(cells: list[float], bandwidth: float, none_down_to: float = 0) -> lis
 
 def summary(rows: list[dict], cells: list[float]) -> list[str]:
     """Per setting: successive differences and seed spread, mesh by mesh."""
-    metrics = tradeoff.METRICS
     key = {"dp": "steady_dp", "H": "bed_height", "CN": "mean_cn", "P0": "p_cn0",
            "agg": "mean_agglomerate"}
     names = list(key)
@@ -105,7 +104,6 @@ def summary(rows: list[dict], cells: list[float]) -> list[str]:
             cells_row += [f"{diff(a, b, m):.2g}" if a and b else "-" for m in names]
             out.append("| " + " | ".join(cells_row) + " |")
         out.append("")
-    assert len(metrics) == len(names)
     return out
 
 

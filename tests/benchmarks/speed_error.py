@@ -57,14 +57,16 @@ def solver_id() -> str:
 
 def table_md(rows: list[dict]) -> str:
     head = ["knob", "point", "wall (s)", "CPU (s)", "DEM sub-cycles / step", "Δp (Pa)", "H (mm)", "mean CN", "P(CN=0)",
-            "agglomerate", "err Δp", "err H", "err CN", "err P0", "err agg", "largest"]
+            "agglomerate", "Δp at f (Pa)", "u wall at f (m/s)", "err Δp", "err H", "err CN",
+            "err P0", "err agg", "err Δp f", "err u wall", "largest"]
     out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         ref = " (reference)" if r["reference"] else ""
         cells = [r["knob"], r["label"] + ref, f"{r['wall_s']:.1f}", f"{r['cpu_s']:.1f}",
                  f"{r['subcycles']:.3g}",
                  f"{r['steady_dp']:.4g}", f"{r['bed_height'] * 1e3:.4g}", f"{r['mean_cn']:.3f}",
-                 f"{r['p_cn0']:.3f}", f"{r['mean_agglomerate']:.3f}"]
+                 f"{r['p_cn0']:.3f}", f"{r['mean_agglomerate']:.3f}",
+                 f"{r['dp_amp']:.3g}", f"{r['ux_wall_amp']:.3g}"]
         cells += ["-" if r["reference"] or not math.isfinite(r[f"err_{m}"]) else f"{r[f'err_{m}']:.2g}"
                   for m in tradeoff.METRICS]
         cells.append("-" if r["reference"] else f"{r['error']:.2g}")
@@ -110,7 +112,7 @@ def main() -> int:
           f"{p['amplitude'] * 1e6:g} µm (end {p['endTime']:g} s). One run per point on this "
           "shared 2-core machine; CPU is the solver's user + system time. Errors against the "
           "finest point of each sweep (reference): relative, except P(CN=0) (absolute); "
-          "'largest' is the largest of the five. " + build, "",
+          "'largest' is the largest of the seven (the amplitudes at f: over the last period). " + build, "",
           table_md(rows), "", "Not available:", ""]
     md += [f"- {k}: {v}" for k, v in tradeoff.NOT_AVAILABLE.items()]
     md += ["", f"![Pareto plot]({png.name})", ""]

@@ -9,7 +9,7 @@ Rayleigh step (rayleighFraction) and its other bound, sub-steps per Hertz
 impact (collisionResolutionSteps); fluid steps per vibration period (also
 the coupling interval, below; run from two packing seeds); the mesh (nx, nz
 scaled); the particle count (the bed scaled in depth); the fluidization
-span; one-way against two-way coupling; k-epsilon and the pressure-gradient
+span; one-way against two-way coupling; the gas model; k-epsilon and the pressure-gradient
 force; the cloud's cell-to-point weights on the moving mesh (renewed, or
 those at rest); the model forms against the paper's choices (the JKR
 convention, the distributor, the bed's absolute pressure); a second packing
@@ -178,6 +178,16 @@ def points(bed: str, reduced: bool = False) -> list[Point]:
     out.append(Point("pressure", "gas at 800 Pa (the paper fidelity's)", 800.0,
                      {"pGas": 800.0}, reference=True))
     out.append(Point("pressure", f"gas at {base['pGas']:g} Pa (default)", float(base["pGas"])))
+    # the gas: the study's ideal gas (the barotropic gas, adiabatic, the
+    # library's for this case) against the isothermal index and the
+    # incompressible gas
+    out.append(Point("gas model", "barotropic, adiabatic n = gamma (default)", "barotropic",
+                     {"gasModel": "barotropic", "polytropicIndex": float(base["gammaGas"])},
+                     reference=True))
+    out.append(Point("gas model", "barotropic, isothermal n = 1", "isothermal",
+                     {"gasModel": "barotropic", "polytropicIndex": 1.0}))
+    out.append(Point("gas model", "incompressible", "incompressible",
+                     {"gasModel": "incompressible"}))
     # the spread of a different (seeded) start: errors below it are noise
     out.append(Point(NOISE, "packing seed 1 (default)", 1, reference=True))
     out.append(Point(NOISE, "packing seed 2", 2, {"packingSeed": 2}))

@@ -3,7 +3,7 @@
 """Speed against error: running a sweep's points and measuring each run.
 
 Each point's case is meshed, packed and run with the real solver, alone,
-under the clocks (the solver's wall and CPU time); then five numbers are
+under the clocks (the solver's wall and CPU time); then seven numbers are
 taken from what it wrote (fbald.post.tradeoff.METRICS):
 
 - ``steady_dp``: the pressure drop averaged over the second half of the
@@ -12,7 +12,10 @@ taken from what it wrote (fbald.post.tradeoff.METRICS):
   bed from 0 to H has median H/2; unlike the bedHeight monitor it is not
   quantized to the cell height, which the mesh sweep changes);
 - ``mean_cn``, ``p_cn0``: coordination from the collision records;
-- ``mean_agglomerate``: particles per agglomerate (number mean).
+- ``mean_agglomerate``: particles per agglomerate (number mean);
+- ``dp_amp``, ``ux_wall_amp``: the amplitudes at f of the pressure drop and
+  of the wall-normal gas velocity at the near-wall probes, over the last
+  vibration period (fbald.post.acoustics).
 """
 from __future__ import annotations
 
@@ -27,6 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from fbald.foam import FoamError, run_app
+from fbald.parameters import read_parameters
+from fbald.post import acoustics
 from fbald.post.case import analyse
 from fbald.post.tradeoff import METRICS, with_errors
 from fbald.run import RunError, run_case
@@ -61,11 +66,25 @@ def sub_steps(log: str) -> dict:
             "subcycles": float(np.mean(cycles)) if cycles else math.nan}
 
 
+def amplitudes_at_f(folder: Path) -> dict:
+    """The pressure drop's and the near-wall gas velocity's amplitudes at
+    the wall frequency over the last vibration period (NaN without one)."""
+    p = read_parameters(folder)
+    f = float(p["frequency"])
+    start = p["endTime"] - 1.0 / f * (1 - 1e-3)
+    if not p["amplitude"] > 0 or start < p["vibrationStart"]:
+        return {"dp_amp": math.nan, "ux_wall_amp": math.nan}
+    s = acoustics.signals(folder)
+    a = acoustics.amplitudes(s, f, start)
+    return {"dp_amp": abs(a["dp"]), "ux_wall_amp": float(np.mean(np.abs(a["ux_wall"])))}
+
+
 def measure(folder: Path) -> dict:
     a = analyse(folder, history=False)
     v = a.values
     z = a.particles["z"].to_numpy() if a.particles is not None else np.zeros(0)
     return {
+        **amplitudes_at_f(folder),
         "steady_dp": v.get("steady_dp", math.nan),
         "bed_height": 2 * float(np.median(z)) if len(z) else math.nan,
         "mean_cn": v.get("mean_cn", math.nan),
