@@ -9,7 +9,7 @@ import subprocess
 import pytest
 
 from fbald import casegen
-from fbald.casegen import CaseGenError, generate
+from fbald.casegen import CaseGenError, generate, load_library
 from fbald.foam import ROOT
 from fbald.parameters import read_parameters
 
@@ -52,6 +52,8 @@ def test_rules(tmp_path, fidelity):
         assert p["deltaT"] == pytest.approx(1 / (10 * f), rel=1e-9)      # 10 steps per period
         assert p["meshMotion"] == ("staticFvMesh" if a == 0 else "dynamicMotionSolverFvMesh")
         assert p["simulationType"] == "laminar"
+        # every vibrating library column is acoustically long (k Lz >= 0.3)
+        assert p["gasModel"] == ("incompressible" if a == 0 else "barotropic")
         assert p["vibrationStart"] == pytest.approx(start)
         periods = lib["fidelity"][fidelity].get("vibrationPeriods")
         end = 0.7 if periods is None else start + periods / f
@@ -89,6 +91,21 @@ def test_k_epsilon_selectable(tmp_path):
     log = run_case(case, progress=False).read_text()
     assert "Selecting RAS turbulence model kEpsilon" in log
     assert "Solving for epsilon.gas" in log and log.rstrip().endswith("End")
+
+
+def test_incompressible_gas_selectable(tmp_path):
+    """generator.gasModel overrides the scene's pick; an unknown one is refused."""
+    text = (ROOT / "templates/library.toml").read_text()
+    (tmp_path / "templates").mkdir()
+    shutil.copytree(ROOT / "templates/fluidizedBed", tmp_path / "templates/fluidizedBed")
+    lib = tmp_path / "templates/library.toml"
+    lib.write_text(text.replace('gasModel = "auto"', 'gasModel = "incompressible"'))
+    generate("smoke", only=["f20kHz_A20um"], library=lib, cases_dir=tmp_path / "cases")
+    assert read_parameters(tmp_path / "cases/f20kHz_A20um")["gasModel"] == "incompressible"
+    lib.write_text(text.replace('gasModel = "auto"', 'gasModel = "ideal"'))
+    with pytest.raises(CaseGenError, match="generator.gasModel = 'ideal': must be one of auto, "
+                                           "incompressible, barotropic"):
+        load_library(lib)
 
 
 def snapshot(folder):

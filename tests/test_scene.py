@@ -111,6 +111,27 @@ def _row(f, outlet, u_err, dp):
                 ux_line_error=2 * u_err, dp_ratio=dp)
 
 
+def test_gas_model_rule(paper):
+    """Barotropic where the vibrating column is acoustically long: k Lz =
+    2 pi f Lz / c = 2 pi 20e3 0.02 / 419.2 = 6.0 for the paper's case; at
+    200 Hz (k Lz = 0.06) and without vibration, incompressible. The index:
+    the thermal penetration depth sqrt(2 nu / (Pr omega)) at 800 Pa and
+    20 kHz, nu = mu R T / p = 3.61e-3 m2/s, Pr = 0.72: 0.283 mm, against
+    the 3 mm column, so adiabatic (gamma)."""
+    assert 2 * math.pi * 20e3 * 0.02 / math.sqrt(1.4 * 296.8 * 423) == pytest.approx(6.0, rel=0.01)
+    assert scene.gas_model(paper) == "barotropic"
+    assert scene.gas_model(dict(paper, frequency=200.0)) == "incompressible"
+    assert scene.gas_model(dict(paper, amplitude=0.0)) == "incompressible"
+    nu = 2.3e-5 * 296.8 * 423 / 800
+    depth = math.sqrt(2 * nu / (0.72 * 2 * math.pi * 20e3))
+    assert scene.thermal_depth(paper) == pytest.approx(depth, rel=1e-9)
+    assert depth == pytest.approx(0.283e-3, rel=0.01)
+    c = {ch.topic: ch for ch in scene.choices(paper)}
+    assert c["polytropic index"].choice == "gamma = 1.4 (adiabatic)"
+    assert "0.28 mm" in c["polytropic index"].reason
+    assert "polytropic index" not in {ch.topic for ch in scene.choices(dict(paper, amplitude=0.0))}
+
+
 def test_acoustics_statement(paper):
     """Compact column: adequate from k Lz alone; otherwise the measured row
     nearest in frequency (waveTransmissive outlet) decides, 10 % limit."""
