@@ -103,6 +103,7 @@ def case_table(cases: list[CaseAnalysis]) -> list[list[str]]:
     for a in cases:
         p, v = a.params, a.values
         rows.append([a.name, f"{float(p['frequency'])/1e3:g}", f"{float(p['amplitude'])*1e6:g}",
+                     str(p.get("gasModel", "incompressible")),
                      str(p.get("simulationType", "?")), _fmt(a.time), str(v.get("particles", "-")),
                      _fmt(v.get("steady_dp")), _fmt(v.get("dp_amp_f")), _fmt(v.get("mean_cn")),
                      _fmt(v.get("p_cn0")), str(v.get("agglomerates", "-")), str(v.get("largest", "-")),
@@ -111,7 +112,7 @@ def case_table(cases: list[CaseAnalysis]) -> list[list[str]]:
     return rows
 
 
-CASE_HEAD = ["case", "f (kHz)", "A (µm)", "gas model", "analysis t (s)", "particles",
+CASE_HEAD = ["case", "f (kHz)", "A (µm)", "gas", "gas flow", "analysis t (s)", "particles",
              "steady Δp (Pa)", "Δp amplitude at f (Pa)", "mean CN", "P(CN=0)", "agglomerates",
              "largest (particles)", "mean speed (m/s)", "max speed along x (m/s)",
              "max phase-resolved energy (m²/s²)", "max k along x (m²/s²)"]
