@@ -27,6 +27,7 @@ RE_LAMINAR = 2000.0      # bed (channel) Reynolds number below which the flow is
 MACH_INCOMPRESSIBLE = 0.3
 SLIP_MATTERS = 0.05      # Cc - 1 above which continuum drag is off by more than 5 %
 MIN_STEPS_PER_PERIOD = 10
+SIGNAL_STEPS_PER_PERIOD = 40  # barotropic pressure at f within 5 % (backward, measured)
 MAX_DEM_RAYLEIGH = 0.3   # the solver's maxDEMRayleighRatio default
 HELMHOLTZ_COMPACT = 0.3  # k Lz below which the column's gas moves as one (incompressible)
 ACOUSTIC_ERROR = 0.10    # measured incompressible error (at f) that is still adequate
@@ -143,8 +144,13 @@ def choices(p: dict) -> list[Choice]:
                              "the oscillating gas layer needs cells graded toward the wall "
                              "(the gmsh path)")))
         k = n["N_period"].value
+        signal = ("" if p.get("gasModel") != "barotropic" else
+                  f"; the barotropic gas's pressure signal at f needs about "
+                  f"{SIGNAL_STEPS_PER_PERIOD} steps per period with the backward scheme to be "
+                  "within 5 % (14-38 % off at 10 Euler steps; "
+                  "tests/benchmarks/results/compressible_gas.md), the particle statistics do not")
         out.append(Choice("fluid step", "ok" if k >= MIN_STEPS_PER_PERIOD else "too coarse",
-                          f"{k:.3g} steps per period (at least {MIN_STEPS_PER_PERIOD})"))
+                          f"{k:.3g} steps per period (at least {MIN_STEPS_PER_PERIOD})" + signal))
     q = n["dtDEM/t_R"].value
     out.append(Choice("DEM step", "ok" if q <= MAX_DEM_RAYLEIGH else "too coarse",
                       f"sub-step {x['dt_dem']:.3g} s = {q:.2g} Rayleigh steps ({x['t_r']:.3g} s), "
