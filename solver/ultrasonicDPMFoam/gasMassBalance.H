@@ -17,9 +17,9 @@
 
     alphaRhoGas = alphac*gas.relativeDensity(p);
 
-    const scalar mass = rhoc[0]*fvc::domainIntegrate(alphaRhoGas).value();
+    const scalar mass = rhocValue.value()*fvc::domainIntegrate(alphaRhoGas).value();
     const scalar massRate =
-        rhoc[0]*fvc::domainIntegrate(fvc::ddt(alphaRhoGas)).value();
+        rhocValue.value()*fvc::domainIntegrate(fvc::ddt(alphaRhoGas)).value();
 
     scalar outflow = 0;
     forAll(phic.boundaryField(), patchi)
@@ -27,7 +27,7 @@
         const fvsPatchScalarField& phip = phic.boundaryField()[patchi];
         if (!phip.coupled())
         {
-            outflow += rhoc[0]*sum(alphacf.boundaryField()[patchi]*phip);
+            outflow += rhocValue.value()*sum(alphacf.boundaryField()[patchi]*phip);
         }
     }
     reduce(outflow, sumOp<scalar>());
