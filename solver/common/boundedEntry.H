@@ -56,7 +56,7 @@ inline scalar readBounded
             << "Entry '" << name << "' = " << value << " is outside "
             << (lowerClosed ? "[" : "(") << lower << ", "
             << upper << (upperClosed ? "]" : ")")
-            << " in " << dict.name() << exit(FatalIOError);
+            << ", the range allowed, in " << dict.name() << exit(FatalIOError);
     }
 
     return value;
