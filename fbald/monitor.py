@@ -19,6 +19,7 @@ from pathlib import Path
 from pandas.errors import EmptyDataError
 
 from .parameters import read_parameters
+from .post import readers, stationarity
 from .post.readers import dat_table
 from .run import SOLVER, solver_time
 
@@ -71,6 +72,10 @@ def snapshot(case: Path) -> dict:
     out = {"time": solver_time(case / f"log.{SOLVER}"), "endTime": p["endTime"]}
     row = last_row(latest_file(case, "pressureDrop", "fieldValueDelta.dat"))
     out["dp"] = row[1] if row else None
+    dp = readers.read_dat(case, "pressureDrop", "fieldValueDelta.dat")
+    # None: not steady yet (or too few samples to tell)
+    out["dpSteadySince"] = (stationarity.steady_since(dp["time"].to_numpy(), dp["c1"].to_numpy())
+                            if dp is not None else None)
     row = last_row(latest_file(case, "bedHeight", "fieldExtents.dat"))
     dz = p["vibratingHeight"] / p["nzVibrating"]
     # time, min (x y z), max (x y z) of the cell centres above the threshold
@@ -97,7 +102,9 @@ def table(case: Path, s: dict) -> str:
     t, t1 = s["time"], s["endTime"]
     frac = 0 if t is None else min(1.0, t / t1)
     lines = [f"{case}  t = {fmt(t)} / {t1:g} s  [{'#' * int(30 * frac):<30}] {100 * frac:5.1f} %",
-             f"  pressure drop        {fmt(s['dp'])} Pa",
+             f"  pressure drop        {fmt(s['dp'])} Pa   "
+             + ("steady since t = " + fmt(s["dpSteadySince"]) + " s"
+                if s.get("dpSteadySince") is not None else "not steady yet"),
              f"  bed height           {fmt(None if s['bedHeight'] is None else 1e3 * s['bedHeight'])} mm",
              f"  particles            {fmt(s['parcels'], 'd') if s['parcels'] is not None else '-'}"
              f"   mass {fmt(s['mass'])} kg   kinetic energy {fmt(s['kinetic'])} J",

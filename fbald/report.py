@@ -98,6 +98,14 @@ def comparison(cases: list[CaseAnalysis]) -> list[list[str]]:
     return rows
 
 
+def _since(v: dict, key: str) -> str:
+    """When a monitor became steady before the wall started: a time, 'not
+    steady' when the check never passed, '-' when there is no monitor."""
+    if key not in v:
+        return "-"
+    return "not steady" if v[key] is None else _fmt(v[key])
+
+
 def case_table(cases: list[CaseAnalysis]) -> list[list[str]]:
     rows = []
     for a in cases:
@@ -105,6 +113,7 @@ def case_table(cases: list[CaseAnalysis]) -> list[list[str]]:
         rows.append([a.name, f"{float(p['frequency'])/1e3:g}", f"{float(p['amplitude'])*1e6:g}",
                      str(p.get("gasModel", "incompressible")),
                      str(p.get("simulationType", "?")), _fmt(a.time), str(v.get("particles", "-")),
+                     _since(v, "dp_steady_since"), _since(v, "bed_steady_since"),
                      _fmt(v.get("steady_dp")), _fmt(v.get("dp_amp_f")), _fmt(v.get("mean_cn")),
                      _fmt(v.get("p_cn0")), str(v.get("agglomerates", "-")), str(v.get("largest", "-")),
                      _fmt(v.get("mean_speed")), _fmt(v.get("max_speed_x")),
@@ -113,7 +122,7 @@ def case_table(cases: list[CaseAnalysis]) -> list[list[str]]:
 
 
 CASE_HEAD = ["case", "f (kHz)", "A (µm)", "gas", "gas flow", "analysis t (s)", "particles",
-             "steady Δp (Pa)", "Δp amplitude at f (Pa)", "mean CN", "P(CN=0)", "agglomerates",
+             "Δp steady from (s)", "bed height steady from (s)", "steady Δp (Pa)", "Δp amplitude at f (Pa)", "mean CN", "P(CN=0)", "agglomerates",
              "largest (particles)", "mean speed (m/s)", "max speed along x (m/s)",
              "max phase-resolved energy (m²/s²)", "max k along x (m²/s²)"]
 COMPARE_HEAD = ["quantity", "paper", "ours", "case", "why ours may differ"]

@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from ..parameters import read_parameters
-from . import readers
+from . import readers, stationarity
 from .contacts import cn_distribution, separation_overlap_of, size_distribution, snapshot_contacts
 from .profiles import bin_edges, binned_mean, field_profile, particle_solid_fraction
 from .signals import amplitude_at, amplitude_spectrum, phase_energy
@@ -70,6 +70,13 @@ def steady_window(t: np.ndarray, p: dict) -> np.ndarray:
     return keep
 
 
+def steady_before_wall(t: np.ndarray, y: np.ndarray, p: dict) -> float | None:
+    """When the signal became steady (fbald.post.stationarity) over the span
+    before the wall starts (the whole run for a still wall); None if not."""
+    keep = t < float(p["vibrationStart"]) if vibrating(p) else np.ones(len(t), bool)
+    return stationarity.steady_since(t[keep], y[keep])
+
+
 def load_monitors(case: Path, p: dict, a: CaseAnalysis) -> None:
     dp = readers.read_dat(case, "pressureDrop", "fieldValueDelta.dat")
     if dp is not None:
@@ -80,6 +87,7 @@ def load_monitors(case: Path, p: dict, a: CaseAnalysis) -> None:
         s = steady_window(t, p)
         if s.any():
             a.values["steady_dp"] = float(a.pressure["dp"][s].mean())
+        a.values["dp_steady_since"] = steady_before_wall(t, a.pressure["dp"].to_numpy(), p)
         if vibrating(p):
             f = float(p["frequency"])
             a.values["dp_peak_f"], a.values["dp_amp_f"] = amplitude_at(a.spectrum, f)
@@ -88,6 +96,8 @@ def load_monitors(case: Path, p: dict, a: CaseAnalysis) -> None:
         # the top of the highest cell above the threshold
         dz = float(p["vibratingHeight"]) / float(p["nzVibrating"])
         a.bed = pd.DataFrame({"time": ext["time"], "height": ext["c6"] + 0.5 * dz})
+        a.values["bed_steady_since"] = steady_before_wall(
+            a.bed["time"].to_numpy(), a.bed["height"].to_numpy(), p)
     cl = readers.read_dat(case, "cloudStatistics", "kinematicCloud.dat")
     if cl is not None:
         mass = cl["c2"].to_numpy()

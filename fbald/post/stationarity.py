@@ -1,0 +1,96 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# This file is part of fbald (GNU General Public License v3 or later, LICENSE).
+"""Is a monitored signal steady, and since when?
+
+A window of a signal (pressure drop, bed height, mean coordination number)
+is split into consecutive batches, each longer than the signal's
+fluctuations, so that the batch means are nearly independent. Two tests,
+each at 2.5 % so that a steady signal fails either at most 5 % of the time:
+
+- drift: a straight line fitted to the batch means; its change over the
+  window must be inside ``T_CRIT`` of its own standard error (two-sided
+  Student's t, batches - 2 degrees of freedom);
+- start-up (Geweke's comparison): the mean of the first tenth against the
+  mean of the last half, each with its batch-means standard error (5
+  batches), within ``T_CRIT`` of their difference's; a transient that has died within the
+  first batches bends the line without tilting it, and this sees it.
+
+``steady_since`` moves the window's start forward until the rest of the
+signal passes both.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+BATCHES = 10
+#: Two-sided 2.5 % point of Student's t with 8 degrees of freedom: the
+#: drift test's BATCHES - 2, and about the start-up test's (two standard
+#: errors of 5 batch means each, Welch)
+T_CRIT = 2.752
+
+
+@dataclass
+class Verdict:
+    steady: bool
+    trend: float      # change of the fitted line over the window (signal units)
+    error: float      # standard error of that change
+    start_shift: float  # first tenth's mean less the last half's
+    start_z: float    # that shift over its standard error
+    mean: float       # the window's mean
+    mean_error: float  # batch-means standard error of the mean
+
+
+def batch_means(t: np.ndarray, y: np.ndarray, batches: int = BATCHES):
+    """(centre time, mean) of each of ``batches`` consecutive equal batches."""
+    tb = np.array([b.mean() for b in np.array_split(t, batches)])
+    yb = np.array([b.mean() for b in np.array_split(y, batches)])
+    return tb, yb
+
+
+def check(t, y, batches: int = BATCHES) -> Verdict:
+    """The trend test on the whole of (t, y)."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    if batches < 3 or len(t) < 2 * batches:
+        raise ValueError(f"{len(t)} samples: the test needs at least {2 * batches} "
+                         f"({batches} batches of 2)")
+    tb, yb = batch_means(t, y, batches)
+    x = tb - tb.mean()
+    slope = float((x * (yb - yb.mean())).sum() / (x * x).sum())
+    resid = yb - yb.mean() - slope * x
+    s2 = float((resid ** 2).sum() / (batches - 2))
+    span = float(t[-1] - t[0])
+    trend = slope * span
+    error = math.sqrt(s2 / (x * x).sum()) * span
+    mean_error = float(yb.std(ddof=1) / math.sqrt(batches))
+    n = len(y)
+    head, tail = y[: max(n // 10, 5)], y[n // 2:]
+    shift = float(head.mean() - tail.mean())
+    se = math.hypot(_mean_error(head), _mean_error(tail))
+    z = shift / se if se > 0 else (0.0 if shift == 0 else math.inf)
+    steady = abs(trend) <= T_CRIT * error and abs(z) <= T_CRIT
+    return Verdict(steady, trend, error, shift, z, float(y.mean()), mean_error)
+
+
+def _mean_error(y: np.ndarray, batches: int = 5) -> float:
+    """Batch-means standard error of the mean of y."""
+    means = np.array([b.mean() for b in np.array_split(y, batches)])
+    return float(means.std(ddof=1) / math.sqrt(batches))
+
+
+def steady_since(t, y, min_fraction: float = 0.25, starts: int = 20,
+                 batches: int = BATCHES) -> float | None:
+    """The earliest of ``starts`` evenly spaced window starts from which the
+    rest of the signal is steady; None if none passes with at least
+    ``min_fraction`` of the signal left."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    if len(t) < 2 * batches:
+        return None
+    last = t[0] + (1 - min_fraction) * (t[-1] - t[0])
+    for s in np.linspace(t[0], last, starts):
+        keep = t >= s
+        if keep.sum() >= 2 * batches and check(t[keep], y[keep], batches).steady:
+            return float(s)
+    return None

@@ -1,0 +1,83 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# This file is part of fbald (GNU General Public License v3 or later, LICENSE).
+"""fbald.post.stationarity on signals whose answer is known from the
+statistics of the test itself: white noise (its batch means independent and
+normal, so the t-test's false-alarm rate is exactly 5 %), a linear drift of
+many standard errors, and an exponential relaxation whose tail falls below
+the noise after a known number of time constants."""
+import math
+
+import numpy as np
+import pytest
+
+from fbald.post import stationarity as st
+
+N = 1000
+T = 1.0
+
+
+def noise(seed, n=N):
+    return np.random.default_rng(seed).normal(0.0, 1.0, n)
+
+
+def test_white_noise_is_steady_but_for_the_tests_own_5_percent():
+    """400 independent white-noise windows: the fraction called unsteady is
+    the tests' level, 2.5 % each, under 5 % together: bounds 1-8 %
+    (binomial sd 1.1 %)."""
+    t = np.linspace(0, T, N)
+    alarms = sum(not st.check(t, noise(seed)).steady for seed in range(400))
+    assert 0.01 < alarms / 400 < 0.08, alarms
+
+
+def test_drift_of_nine_standard_errors_is_not_steady():
+    """A drift of 1 over the window on unit noise: batch means of 100
+    samples have sd 0.1; the fitted change's standard error over 10 batch
+    centres (T/10 apart, sum of squares 82.5 (T/10)^2) is
+    0.1 / sqrt(82.5) * 10 = 0.11, so the drift is 9 of them."""
+    t = np.linspace(0, T, N)
+    se = 0.1 / math.sqrt(82.5) * 10
+    assert se == pytest.approx(0.110, rel=0.01)
+    for seed in range(100):
+        v = st.check(t, noise(seed) + t / T)
+        assert not v.steady
+        assert v.trend == pytest.approx(1.0, abs=5 * se)
+
+
+def test_relaxation_is_steady_once_its_tail_is_below_the_noise():
+    """y = 20 exp(-t/tau) + unit noise, tau = T/20, 2000 samples: a window
+    starting at s carries a transient of 20 exp(-s/tau), which the test sees
+    once it exceeds a few tenths (its trend's standard error on the shorter
+    windows, 0.1-0.2): s ~ tau ln(20/0.2) = 4.6 tau. Bounds 2-8 tau."""
+    n, tau = 2000, T / 20
+    t = np.linspace(0, T, n)
+    for seed in range(5):
+        y = 20 * np.exp(-t / tau) + noise(seed, n)
+        since = st.steady_since(t, y)
+        assert since is not None and 2 * tau < since < 8 * tau, (seed, since / tau)
+
+
+def test_steady_signal_is_steady_from_the_start_and_drift_never():
+    t = np.linspace(0, T, N)
+    y = noise(7)
+    assert st.check(t, y).steady
+    assert st.steady_since(t, y) == 0.0
+    assert st.steady_since(t, noise(7) + 5 * t / T) is None
+
+
+def test_too_short_a_signal_is_refused():
+    with pytest.raises(ValueError, match="needs at least 20"):
+        st.check(np.arange(10.0), np.zeros(10))
+    assert st.steady_since(np.arange(10.0), np.zeros(10)) is None
+
+
+def test_case_judges_the_span_before_the_wall():
+    """fbald.post.case takes the span before the wall starts: a signal that
+    relaxes and is steady before t0 but oscillates with a growing amplitude
+    afterwards is steady from within that span; with a still wall the whole
+    run counts, and the growth makes it unsteady."""
+    from fbald.post.case import steady_before_wall
+    t = np.linspace(0, 2 * T, 2 * N)
+    y = 20 * np.exp(-t / 0.05) + noise(3, 2 * N) + np.where(t > T, 50 * (t - T), 0.0)
+    since = steady_before_wall(t, y, dict(amplitude=2e-5, vibrationStart=T))
+    assert since is not None and 0.1 < since < 0.4
+    assert steady_before_wall(t, y, dict(amplitude=0.0, vibrationStart=T)) is None
