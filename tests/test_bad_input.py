@@ -176,6 +176,7 @@ CLOUD = "constant/kinematicCloudProperties"
 PAIR = "pairHertzMindlinJKRCoeffs"
 WALL = "wallHertzMindlinCoeffs"
 CONTROL = "system/controlDict"
+GAS = "constant/gasProperties"
 # (what, parameter to set | (file, block, entry, value or None to remove), words)
 MODELS = [
     ("BC negative amplitude", {"amplitude": -1e-6}, ["amplitude", "-1e-06", "negative"]),
@@ -212,6 +213,13 @@ MODELS = [
      ["particleTracking", "tetMesh", "frozenMesh", "movingMesh"]),
     ("unknown cellPointWeights", (CONTROL, None, "cellPointWeights", "fresh"),
      ["cellPointWeights", "fresh", "rest", "moving"]),
+    ("unknown gas", (GAS, None, "gas", "idealGas"),
+     ["Unknown gas idealGas", "barotropic", "incompressible"]),
+    ("gas polytropic index 2", (GAS, "barotropicCoeffs", "polytropicIndex", "2"),
+     ["polytropicIndex", "[1, 1.66", "range allowed"]),
+    ("gas zero temperature", (GAS, "barotropicCoeffs", "T", "0"), ["'T'", "(0,"]),
+    ("gas missing pReference", (GAS, "barotropicCoeffs", "pReference", None),
+     ["pReference", "not found"]),
 ]
 
 
