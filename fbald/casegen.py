@@ -19,7 +19,7 @@ import tempfile
 import tomllib
 from pathlib import Path
 
-from . import checks, scene
+from . import checks, scene, shared
 from .foam import ROOT
 from .parameters import PARAMETERS, edit_text, parse
 
@@ -30,7 +30,7 @@ SCENE = "scene.txt"
 FIDELITIES = ("smoke", "quick", "paper")
 NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 GENERATOR_KEYS = {"template": str, "default_fidelity": str, "stepsPerPeriod": int,
-                  "simulationType": str, "gasModel": str}
+                  "simulationType": str, "gasModel": str, "sharedFluidization": str}
 
 
 class CaseGenError(RuntimeError):
@@ -135,8 +135,10 @@ def case_parameters(lib: dict, library_path: Path, name: str, fidelity: str) -> 
     return p
 
 
-def render(template: Path, p: dict, name: str, fidelity: str, dest: Path) -> None:
-    """Write the case into the empty folder dest."""
+def render(template: Path, p: dict, name: str, fidelity: str, dest: Path,
+           start: str | None = None) -> None:
+    """Write the case into the empty folder dest (``start``: the case whose
+    fluidized state it starts from, fbald.shared)."""
     shutil.copytree(template, dest, dirs_exist_ok=True)
     par = dest / PARAMETERS
     base = parse(par)
@@ -153,6 +155,8 @@ def render(template: Path, p: dict, name: str, fidelity: str, dest: Path) -> Non
                                            and abs(back.get(key) - value) <= 1e-9 * abs(value)):
             raise CaseGenError(f"{name}: {key} reads back as {back.get(key)!r}, not {value!r}")
     (dest / SCENE).write_text(scene.report(p, f"{name} ({fidelity})") + "\n")
+    if start:
+        shared.write_state(dest, start, float(p["vibrationStart"]))
     write_manifest(dest)
 
 
@@ -188,6 +192,30 @@ def changes(folder: Path) -> list[str]:
     return out
 
 
+def shared_starts(lib: dict, library: Path, fidelity: str, plans: list) -> dict[str, str]:
+    """{vibrating case: the case whose state it starts from} when the library
+    shares one fluidization (generator.sharedFluidization); checked here."""
+    base_name = lib.get("generator", {}).get("sharedFluidization")
+    if not base_name:
+        return {}
+    if base_name not in lib["cases"]:
+        raise CaseGenError(f"generator.sharedFluidization = {base_name!r}: not a case of the "
+                           f"library (has: {', '.join(lib['cases'])})")
+    base = case_parameters(lib, library, base_name, fidelity)
+    if float(base["amplitude"]) > 0:
+        raise CaseGenError(f"generator.sharedFluidization = {base_name!r}: its wall vibrates "
+                           "(the shared state is a bed at rest)")
+    out = {}
+    for name, p, _ in plans:
+        if name != base_name and float(p["amplitude"]) > 0:
+            try:
+                shared.check_pair(base_name, base, name, p)
+            except shared.SharedStateError as err:
+                raise CaseGenError(str(err)) from None
+            out[name] = base_name
+    return out
+
+
 def generate(fidelity: str | None = None, only: list[str] | None = None, force: bool = False,
              library: Path | str = LIBRARY, cases_dir: Path | str = CASES) -> list[Path]:
     """Write the library's cases; return their folders. All checks come first."""
@@ -215,12 +243,13 @@ def generate(fidelity: str | None = None, only: list[str] | None = None, force: 
                 raise CaseGenError(f"case {name}: {target} holds results or edits "
                                    f"({'; '.join(diff[:3])}{more}); use --force to replace it")
         plans.append((name, p, target))
+    starts = shared_starts(lib, library, fidelity, plans)
     cases_dir.mkdir(parents=True, exist_ok=True)
     written = []
     for name, p, target in plans:
         tmp = Path(tempfile.mkdtemp(prefix=f".{name}.new-", dir=cases_dir))
         try:
-            render(template, p, name, fidelity, tmp)
+            render(template, p, name, fidelity, tmp, starts.get(name))
             os.chmod(tmp, 0o755)
             if target.exists():
                 old = Path(tempfile.mkdtemp(prefix=f".{name}.old-", dir=cases_dir))

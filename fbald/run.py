@@ -22,7 +22,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import inputs
+from . import inputs, shared
 from .decomposition import DecompositionError, write_decomposition
 from .foam import ROOT, FoamError, foam_env, processor_folders, run_app
 from .parameters import read_parameters
@@ -191,6 +191,14 @@ def run_case(case: Path | str, nprocs: int = 1, progress: bool = True,
     if note and progress:
         print(f"fbald run: {note}", file=sys.stderr)
     inputs.record(case, now)
+    if shared.source(case) and not inputs.written_times(case) and not processor_folders(case):
+        try:
+            line = shared.start_from_state(
+                case, lambda base: run_case(base, progress=progress))
+        except shared.SharedStateError as err:
+            raise RunError(str(err)) from None
+        if progress:
+            print(f"fbald run: {case}: {line}", file=sys.stderr)
     p = read_parameters(case)
     t1 = float(p["endTime"])
     log = case / f"log.{SOLVER}"

@@ -141,8 +141,8 @@ def test_atomic_write(tmp_path, monkeypatch):
     before = snapshot(tmp_path / "base")
     real = casegen.render
 
-    def broken(template, p, name, fidelity, dest):
-        real(template, p, name, fidelity, dest)
+    def broken(template, p, name, fidelity, dest, start=None):
+        real(template, p, name, fidelity, dest, start)
         (dest / "system/controlDict").write_text("half written")
         raise OSError("disk full")
 

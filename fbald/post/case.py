@@ -228,6 +228,10 @@ def analyse(case: Path | str, history: bool = True) -> CaseAnalysis:
     case = Path(case)
     p = read_parameters(case)
     a = CaseAnalysis(case.name, p)
+    start = case / ".fbald-start"
+    if start.is_file():
+        # a shared fluidization: the state this case resumed from (fbald.shared)
+        a.notes.append(start.read_text().strip())
     load_monitors(case, p, a)
     load_phase_energy(case, p, a)
     load_particles(case, p, a, history)
