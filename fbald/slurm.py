@@ -18,9 +18,11 @@ import shlex
 from dataclasses import dataclass
 from pathlib import Path
 
+from . import shared
 from .decomposition import DecompositionError, cells, layout, write_decomposition
 from .foam import BASHRC
 from .parameters import read_parameters
+from .inputs import written_times
 from .run import processor_count
 
 SCRIPT = "job.slurm"
@@ -119,6 +121,11 @@ def check_case(case: Path | str, job: Job) -> None:
     if re.search(r"\s", str(case)):
         raise SlurmError(f"{str(case)!r}: #SBATCH lines cannot hold a path with white space; "
                          f"allowed: a case path without spaces")
+    src = shared.source(case)
+    if src and not written_times(case) and shared.time_folder(src[0], src[1]) is None:
+        raise SlurmError(f"{case} starts from {src[0].name}'s state at t = {src[1]:g} s, which "
+                         f"{src[0].name} has not written: run {src[0].name} first (its own job), "
+                         "then write this one")
     decomposed = processor_count(case)
     if decomposed and decomposed != job.nprocs:
         raise SlurmError(f"{case} is decomposed for {decomposed} ranks, not {job.nprocs}: "
@@ -130,6 +137,10 @@ def check_case(case: Path | str, job: Job) -> None:
             raise SlurmError(str(err)) from None
 
 
+def _no_base_run(base: Path) -> None:
+    raise shared.SharedStateError(f"{base} has not written the state to start from: run it first")
+
+
 def write_job(case: Path | str, job: Job) -> Path:
     """Check the options, set the case's decomposition and write CASE/job.slurm.
 
@@ -138,6 +149,11 @@ def write_job(case: Path | str, job: Job) -> Path:
     case = Path(case).resolve()
     job.check()
     check_case(case, job)
+    if shared.source(case) and not written_times(case):
+        try:
+            shared.start_from_state(case, _no_base_run)
+        except shared.SharedStateError as err:
+            raise SlurmError(str(err)) from None
     if job.nprocs > 1:
         write_decomposition(case, job.nprocs)
     out = case / SCRIPT

@@ -92,3 +92,25 @@ def test_generator_refuses_cases_that_cannot_share(tmp_path):
     lib.write_text(text.replace("[cases.base]\n", "[cases.base]\nwriteInterval = 4e-5\n", 1))
     with pytest.raises(CaseGenError, match="base does not write at t0 = 0.0001 s"):
         generate("smoke", library=lib, cases_dir=out)
+
+
+def test_slurm_job_of_a_shared_case(library, tmp_path):
+    """fbald run --slurm of a vibrating case: refused in one line while the
+    base has not written t0 (nothing written); once it has, the state is
+    copied in when the job is written, so the job resumes from t0."""
+    from fbald.cli import main
+    gen = tmp_path / "lib"
+    generate("smoke", only=["base", "f20kHz_A20um"], cases_dir=gen)
+    case = gen / "f20kHz_A20um"
+    before = files(case)
+    assert main(["run", "--slurm", str(case)]) == 2
+    assert files(case) == before
+    t0 = read_parameters(case)["vibrationStart"]
+    state = shared.time_folder(library / "base", t0)
+    if state is None:
+        pytest.skip("needs the base state of test_vibrating_cases_start_from_the_base_state")
+    shutil.copytree(state, gen / "base" / state.name)
+    shutil.copy2(library / "base/constant/kinematicCloudPositions", gen / "base/constant")
+    assert main(["run", "--slurm", str(case)]) == 0
+    assert (case / "job.slurm").is_file() and (case / shared.START).is_file()
+    assert files(case / state.name).keys() - {"pointDisplacement"} == files(state).keys()
