@@ -27,7 +27,9 @@ Method
       paper's mesh (15 x 2 x 100 cells), skin 4.2 um: (a) steps of 5e-7 s,
       one collision sub-cycle a step (upstream's tracking each step);
       (b) fluid steps of 5e-6 s with ten Cartesian sub-cycles of 5e-7 s
-      (cartesianSubCycles yes), as the coupled solver runs. Loop time: the
+      (cartesianSubCycles yes), as the coupled solver runs; (c) as (b)
+      with the pair history in the collision records at every sub-step
+      (flatHistory no), the engine's other path. Loop time: the
       run's wall time less that of a one-step run of the same case.
     Particle-steps per second = n x DEM steps / loop time; the figure is the
     median of three; peak memory is the largest resident set
@@ -85,6 +87,8 @@ CONFIGS = {
     "fbald_1": "fbald contactDriver, binnedCollision, pairHertzMindlinJKR +"
                " wallHertzMindlin, one sub-cycle a step",
     "fbald_cart": "same, fluid step 5e-6 s with 10 Cartesian sub-cycles of 5e-7 s",
+    "fbald_cart_records": "same, pair history in the collision records at every"
+                          " sub-step (flatHistory no)",
 }
 
 
@@ -223,7 +227,8 @@ def liggghts_run(exe: str, case: Path) -> tuple[float, float, int]:
 
 
 # ------------------------------------------------------------------ fbald
-def fbald_case(n: int, xyz: np.ndarray, dest: Path, cartesian: bool) -> Path:
+def fbald_case(n: int, xyz: np.ndarray, dest: Path, cartesian: bool,
+               flat_history: bool = True) -> Path:
     dt = DT * (FLUID_SUBCYCLES if cartesian else 1)
     params = dict(deltaT=dt, endTime=dt, pairModel="pairHertzMindlinJKR")
     case = bed_case(dest, n, BOX, CELLS, params, gravity=True)
@@ -236,7 +241,8 @@ def fbald_case(n: int, xyz: np.ndarray, dest: Path, cartesian: bool) -> Path:
         kc.write_text(re.sub(r"rayleighFraction\s+[^;]+;",
                              f"rayleighFraction {frac!r};", kc.read_text()))
         set_solution(case, "cartesianSubCycles yes;")
-    set_collision_model(case, "binnedCollision", skin=SKIN)
+    set_collision_model(case, "binnedCollision", skin=SKIN,
+                        flatHistory="yes" if flat_history else "no")
     return case
 
 
@@ -277,7 +283,8 @@ def main(argv=None) -> int:
     ap.add_argument("--sizes", type=int, nargs="+", default=[5000, 20000])
     ap.add_argument("--steps", type=int, default=5000)
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--configs", nargs="+", default=list(CONFIGS),
+    ap.add_argument("--configs", nargs="+",
+                    default=["liggghts_hm", "liggghts_sjkr", "fbald_1", "fbald_cart"],
                     choices=list(CONFIGS))
     ap.add_argument("--name", default="liggghts_bed")
     ap.add_argument("--label", default="",
@@ -306,7 +313,8 @@ def main(argv=None) -> int:
                     cases[c] = liggghts_case(n, xyz, tmp / f"{c}_{n}",
                                              c == "liggghts_sjkr", args.steps)
                 else:
-                    cases[c] = fbald_case(n, xyz, tmp / f"{c}_{n}", c == "fbald_cart")
+                    cases[c] = fbald_case(n, xyz, tmp / f"{c}_{n}", c != "fbald_1",
+                                          c != "fbald_cart_records")
             loops = {c: [] for c in args.configs}
             rss = {c: [] for c in args.configs}
             steps = {}
@@ -316,7 +324,7 @@ def main(argv=None) -> int:
                         loop, mem, k = liggghts_run(exe, cases[c])
                     else:
                         loop, mem, k = fbald_timed(cases[c], args.steps,
-                                                   c == "fbald_cart")
+                                                   c != "fbald_1")
                     loops[c].append(loop)
                     rss[c].append(mem)
                     steps[c] = k

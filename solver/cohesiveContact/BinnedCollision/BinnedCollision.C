@@ -835,6 +835,174 @@ void Foam::BinnedCollision<CloudType>::buildHaloLists()
 
 
 template<class CloudType>
+bool Foam::BinnedCollision<CloudType>::useFlatHistory() const
+{
+    return
+        flatHistoryEnabled_
+     && externalPositions_
+     && isA<PairHertzMindlinJKR<CloudType>>(pairModel_());
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::takeHistory()
+{
+    const label nParcels = parcels_.size();
+    const label nPairs = pairNeighbours_.size();
+
+    pairSpring_.setSize(nPairs);
+    pairSpring_ = Zero;
+    pairState_.setSize(nPairs);
+    pairState_ = 0;
+    pairRoot_.setSize(nPairs);
+    pairRoot_ = 0;
+
+    // Local parcels by their global identity (origProc, origId): any
+    // other partner of a record is a halo copy, whose pair stays in the
+    // records
+    HashTable<label, labelPair, Hash<labelPair>> local(2*nParcels);
+    for (label i = 0; i < nParcels; ++i)
+    {
+        local.insert(labelPair(parcels_[i]->origProc(), origIds_[i]), i);
+    }
+
+    DynamicList<label> keep;
+    for (label i = 0; i < nParcels; ++i)
+    {
+        collisionRecordList& records =
+            parcels_[i]->collisionRecords();
+        const auto& pairRecords = records.pairRecords();
+        if (pairRecords.empty())
+        {
+            continue;
+        }
+
+        keep.clear();
+        forAll(pairRecords, r)
+        {
+            const auto& rec = pairRecords[r];
+            const label k =
+                local.lookup
+                (
+                    labelPair(rec.origProcOfOther(), rec.origIdOfOther()),
+                    -1
+                );
+
+            // The pair's entry in the lower parcel's sorted row
+            label slot = -1;
+            if (k >= 0 && k != i)
+            {
+                const label a = min(i, k);
+                const label b = max(i, k);
+                const label* first = pairNeighbours_.cdata() + pairStart_[a];
+                const label* last =
+                    pairNeighbours_.cdata() + pairStart_[a + 1];
+                const label* it = std::lower_bound(first, last, b);
+                if (it != last && *it == b)
+                {
+                    slot = pairStart_[a] + label(it - first);
+                }
+            }
+
+            if (slot < 0)
+            {
+                keep.append(r);
+                continue;
+            }
+
+            pairState_[slot] = 1;
+            if (i < k)
+            {
+                pairSpring_[slot] = rec.collisionData();
+            }
+        }
+
+        if (keep.size() == pairRecords.size())
+        {
+            continue;
+        }
+
+        labelField accessed(keep.size());
+        labelField origProc(keep.size());
+        labelField origId(keep.size());
+        vectorField data(keep.size());
+        forAll(keep, q)
+        {
+            const auto& rec = pairRecords[keep[q]];
+            accessed[q] = rec.accessed();
+            origProc[q] = rec.origProcOfOther();
+            origId[q] = rec.origIdOfOther();
+            data[q] = rec.collisionData();
+        }
+
+        records =
+            collisionRecordList
+            (
+                accessed,
+                origProc,
+                origId,
+                data,
+                records.wallAccessed(),
+                records.wallPRel(),
+                records.wallData()
+            );
+    }
+
+    historyTaken_ = true;
+
+    if (debug)
+    {
+        label nContacts = 0;
+        for (const unsigned char state : pairState_)
+        {
+            nContacts += (state & 1);
+        }
+        Info<< "    " << typeName << ": pair history of " << nContacts
+            << " contacts in arrays" << endl;
+    }
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::returnHistory()
+{
+    const label nParcels = parcels_.size();
+    for (label i = 0; i < nParcels; ++i)
+    {
+        parcelType& pA = *parcels_[i];
+        for (label s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
+        {
+            if (!(pairState_[s] & 1))
+            {
+                continue;
+            }
+            parcelType& pB = *parcels_[pairNeighbours_[s]];
+
+            auto& recA =
+                pA.collisionRecords().matchPairRecord
+                (
+                    pB.origProc(),
+                    pB.origId()
+                );
+            recA.collisionData() = pairSpring_[s];
+            recA.setUnaccessed();
+
+            auto& recB =
+                pB.collisionRecords().matchPairRecord
+                (
+                    pA.origProc(),
+                    pA.origId()
+                );
+            recB.collisionData() = -pairSpring_[s];
+            recB.setUnaccessed();
+        }
+    }
+
+    historyTaken_ = false;
+}
+
+
+template<class CloudType>
 void Foam::BinnedCollision<CloudType>::pairInteraction()
 {
     const scalar rangeSqr = sqr(maxInteractionDistance_);
@@ -856,7 +1024,15 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
             const label j = pairNeighbours_[s];
             if (magSqr(positions_[j] - x) <= rangeSqr)
             {
-                if (jkrPtr)
+                if (historyTaken_)
+                {
+                    jkrPtr->evaluatePair
+                    (
+                        pA, *parcels_[j], x, positions_[j],
+                        pairSpring_[s], pairState_[s], pairRoot_[s]
+                    );
+                }
+                else if (jkrPtr)
                 {
                     jkrPtr->evaluatePair(pA, *parcels_[j], x, positions_[j]);
                 }
@@ -1095,6 +1271,11 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
             true
         )
     ),
+    flatHistoryEnabled_
+    (
+        this->coeffDict().template lookupOrDefault<bool>("flatHistory", true)
+    ),
+    historyTaken_(false),
     valid_(false),
     nSteps_(0),
     nBuilds_(0),
@@ -1174,7 +1355,13 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
         << maxInteractionDistance_ << " m, skin = " << skin_
         << " m, bin size >= " << binSize_ << " m, wall data from field "
         << UName_ << ", particle walls beyond the wall patches "
-        << particleWalls << nl;
+        << particleWalls << ", pair history in "
+        << (
+               flatHistoryEnabled_
+             ? "arrays during Cartesian sub-cycles"
+             : "the records"
+           )
+        << nl;
 }
 
 
@@ -1193,6 +1380,8 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     UName_(cm.UName_),
     analyticWallMotion_(cm.analyticWallMotion_),
     particleWall_(cm.particleWall_),
+    flatHistoryEnabled_(cm.flatHistoryEnabled_),
+    historyTaken_(false),
     valid_(false),
     nSteps_(0),
     nBuilds_(0),
@@ -1269,6 +1458,10 @@ void Foam::BinnedCollision<CloudType>::setPositions
     const UList<point>* positions
 )
 {
+    if (!positions && historyTaken_)
+    {
+        returnHistory();
+    }
     externalPositions_ = positions;
 }
 
@@ -1428,6 +1621,14 @@ void Foam::BinnedCollision<CloudType>::collide()
 {
     const bool sameParcels = gatherParcels();
 
+    if (historyTaken_ && !sameParcels)
+    {
+        // The arrays refer to the parcels of the fluid step's start
+        FatalErrorInFunction
+            << "the parcels changed within the Cartesian sub-cycles of a"
+            << " fluid step" << abort(FatalError);
+    }
+
     updateWallMotion();
 
     bool rebuild = true;
@@ -1446,6 +1647,11 @@ void Foam::BinnedCollision<CloudType>::collide()
 
     if (rebuildWalls)
     {
+        if (rebuild && historyTaken_)
+        {
+            // The arrays follow the pair list's order
+            returnHistory();
+        }
         buildLists(rebuild, rebuildWalls);
     }
 
@@ -1458,14 +1664,40 @@ void Foam::BinnedCollision<CloudType>::collide()
         }
     }
 
+    if (!historyTaken_ && useFlatHistory())
+    {
+        takeHistory();
+    }
+
     pairInteraction();
 
     wallInteraction();
 
-    // Records not touched this sub-step expire, as in pairCollision
+    // Contacts not touched this sub-step expire, as in pairCollision
+    if (historyTaken_)
+    {
+        forAll(pairState_, s)
+        {
+            if (pairState_[s] == 1)
+            {
+                pairState_[s] = 0;
+                pairSpring_[s] = Zero;
+                pairRoot_[s] = 0;
+            }
+            else
+            {
+                pairState_[s] &= 1;
+            }
+        }
+    }
     for (parcelType& p : this->owner())
     {
-        p.collisionRecords().update();
+        collisionRecordList& records =
+            p.collisionRecords();
+        if (records.pairRecords().size() || records.wallRecords().size())
+        {
+            records.update();
+        }
     }
 
     ++nSteps_;

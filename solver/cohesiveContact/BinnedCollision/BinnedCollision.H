@@ -71,9 +71,19 @@ Description
       velocity of that time (ultrasonicWallDisplacement::wallMotion);
       analyticWallMotion no turns this off (mesh faces and U as
       pairCollision). The envelope covers that offset.
-    - Contact history stays in the parcels' collision records (tangential
-      springs, JKR contact state), so it survives rebuilds and restarts;
-      records not touched in a sub-step expire as with pairCollision.
+    - Contact history lives in the parcels' collision records (tangential
+      springs, JKR contact state), so it survives rebuilds, restarts and
+      processor transfers; records not touched in a sub-step expire as
+      with pairCollision. In Cartesian sub-cycles with pairHertzMindlinJKR
+      the history of the listed real-real pairs is taken out of the
+      records into arrays in neighbour-list order once a fluid step (and
+      after a list build), used and expired there sub-step by sub-step by
+      the same rules, and written back at the end of the fluid step
+      (before a list build): no record search inside the sub-cycles. The
+      JKR contact radius of a pair in contact is iterated from its value
+      of the last sub-step (one or two Halley steps). The same contacts
+      and, up to round-off, the same trajectories as with the history in
+      the records (flatHistory no).
     - Sub-cycling: as pairCollision, the largest count the pair and wall
       models ask for; pairHertzMindlinJKR is asked for the Hertz impact of
       the fastest parcel that can touch another within the fluid step
@@ -116,6 +126,8 @@ Usage
                                 // walls at the sub-step time
             particleWalls (inlet);  // optional (default ()): patches that
                                 // are walls for the particles only
+            flatHistory yes;    // optional (default yes): pair history
+                                // in arrays during Cartesian sub-cycles
 
             pairModel   pairHertzMindlinJKR;
             pairHertzMindlinJKRCoeffs { ... }
@@ -240,6 +252,22 @@ class BinnedCollision
         DynamicList<label> haloStart_;
         DynamicList<label> haloNeighbours_;
 
+        //- Cartesian sub-cycles: the contact history of the listed pairs
+        //  in the engine's arrays for the whole fluid step (entry
+        //  flatHistory, default yes), in the collision records otherwise
+        bool flatHistoryEnabled_;
+
+        //- The history of the listed real-real pairs in neighbour-list
+        //  order while taken from the records: the tangential spring as
+        //  the lower parcel's record holds it, the state (bit 1 in
+        //  contact, bit 2 touched this sub-step) and the root sqrt(a) of
+        //  the JKR contact radius of the last sub-step, the start of the
+        //  next one's iteration
+        DynamicList<vector> pairSpring_;
+        DynamicList<unsigned char> pairState_;
+        DynamicList<scalar> pairRoot_;
+        bool historyTaken_;
+
         //- Parcel ordering of the last build still valid
         bool valid_;
 
@@ -285,6 +313,18 @@ class BinnedCollision
 
         //- Parallel: list the real-halo pairs at a build
         void buildHaloLists();
+
+        //- Whether this sub-step keeps the pair history in the arrays
+        bool useFlatHistory() const;
+
+        //- Move the history of the listed real-real pairs from the
+        //  parcels' collision records into the arrays (the records keep
+        //  the pairs with halo copies and the wall contacts)
+        void takeHistory();
+
+        //- Write the arrays' history back into the collision records
+        //  (both parcels of a pair, unaccessed as after a sub-step)
+        void returnHistory();
 
         //- Evaluate the listed pairs (real-real, then real-halo)
         void pairInteraction();
@@ -357,7 +397,8 @@ public:
         bool cartesianModels() const;
 
         //- Take the parcels' positions from the cloud (in cloud order)
-        //  until called with nullptr
+        //  until called with nullptr, which ends the sub-cycles of a fluid
+        //  step (the pair history goes back into the collision records)
         void setPositions(const UList<point>* positions);
 };
 

@@ -88,12 +88,32 @@ Foam::scalar Foam::JKRContactLaw::contactRadiusCohesive
     scalar u
 )
 {
-    // Start right of the minimum of the convex g(x) = x^4/R* - c x - delta,
-    // at x0 = ((c R*)^(4/3) + R* max(delta, 0))^(1/4) >= (c R*)^(1/3)
-    const scalar u2 = u*u;
-    scalar x = sqrt(sqrt(u2*u2 + Rstar*max(delta, scalar(0))));
+    const scalar x = contactRootCohesive(delta, Rstar, c, u, 0);
+    return x*x;
+}
 
+
+Foam::scalar Foam::JKRContactLaw::contactRootCohesive
+(
+    scalar delta,
+    scalar Rstar,
+    scalar c,
+    scalar u,
+    scalar xStart
+)
+{
     const scalar invR = 1.0/Rstar;
+
+    // From the given start where g(x) = x^4/R* - c x - delta rises there
+    // (right of its minimum: the iteration stays on the stable branch);
+    // else right of the minimum of the convex g, at
+    // x0 = ((c R*)^(4/3) + R* max(delta, 0))^(1/4) >= (c R*)^(1/3)
+    scalar x = xStart;
+    if (!(x > 0) || 4.0*x*x*x*invR - c <= 0)
+    {
+        const scalar u2 = u*u;
+        x = sqrt(sqrt(u2*u2 + Rstar*max(delta, scalar(0))));
+    }
 
     for (int iter = 0; iter < 100; ++iter)
     {
@@ -121,7 +141,7 @@ Foam::scalar Foam::JKRContactLaw::contactRadiusCohesive
         }
     }
 
-    return x*x;
+    return x;
 }
 
 

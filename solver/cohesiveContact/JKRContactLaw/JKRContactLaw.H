@@ -147,6 +147,19 @@ public:
             scalar u
         );
 
+        //- The root x = sqrt(a) of the same equation, Halley's iteration
+        //  from xStart where the equation rises there (a root close by:
+        //  the pair's root of the last sub-step), else from the start
+        //  above; xStart <= 0 for that start
+        static scalar contactRootCohesive
+        (
+            scalar delta,
+            scalar Rstar,
+            scalar c,
+            scalar u,
+            scalar xStart
+        );
+
         //- Normal force of eq 11 (positive: repulsive) at contact radius a
         static scalar normalForce
         (

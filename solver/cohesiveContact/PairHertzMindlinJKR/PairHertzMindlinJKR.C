@@ -165,6 +165,116 @@ Foam::PairHertzMindlinJKR<CloudType>::PairHertzMindlinJKR
 }
 
 
+// * * * * * * * * * * * * * * * History of a pair * * * * * * * * * * * * //
+
+template<class CloudType>
+class Foam::PairHertzMindlinJKR<CloudType>::recordHistory
+{
+    typename CloudType::parcelType& pA_;
+    typename CloudType::parcelType& pB_;
+    vector* springBA_;
+
+public:
+
+    recordHistory
+    (
+        typename CloudType::parcelType& pA,
+        typename CloudType::parcelType& pB
+    )
+    :
+        pA_(pA),
+        pB_(pB),
+        springBA_(nullptr)
+    {}
+
+    bool inContact() const
+    {
+        return pA_.collisionRecords().checkPairRecord
+        (
+            pB_.origProc(),
+            pB_.origId()
+        );
+    }
+
+    //- The spring as A's record holds it (both records accessed)
+    vector& spring()
+    {
+        vector& springAB =
+            pA_.collisionRecords().matchPairRecord
+            (
+                pB_.origProc(),
+                pB_.origId()
+            ).collisionData();
+
+        springBA_ =
+            &pB_.collisionRecords().matchPairRecord
+            (
+                pA_.origProc(),
+                pA_.origId()
+            ).collisionData();
+
+        return springAB;
+    }
+
+    void setSpring(const vector& springAB)
+    {
+        *springBA_ = -springAB;
+    }
+
+    //- No root kept: the contact radius from its cold start
+    scalar root() const
+    {
+        return 0;
+    }
+
+    void setRoot(const scalar)
+    {}
+};
+
+
+template<class CloudType>
+class Foam::PairHertzMindlinJKR<CloudType>::flatHistory
+{
+    vector& spring_;
+    unsigned char& state_;
+    scalar& root_;
+
+public:
+
+    flatHistory(vector& spring, unsigned char& state, scalar& root)
+    :
+        spring_(spring),
+        state_(state),
+        root_(root)
+    {}
+
+    bool inContact() const
+    {
+        return state_ & 1;
+    }
+
+    vector& spring()
+    {
+        state_ = 3;
+        return spring_;
+    }
+
+    void setSpring(const vector&)
+    {}
+
+    //- The root sqrt(a) of the last sub-step (0: none)
+    scalar root() const
+    {
+        return root_;
+    }
+
+    void setRoot(const scalar x)
+    {
+        root_ = x;
+    }
+};
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -265,6 +375,39 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
     const point& xB
 ) const
 {
+    recordHistory history(pA, pB);
+    evaluateContact(pA, pB, xA, xB, history);
+}
+
+
+template<class CloudType>
+void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
+(
+    typename CloudType::parcelType& pA,
+    typename CloudType::parcelType& pB,
+    const point& xA,
+    const point& xB,
+    vector& spring,
+    unsigned char& state,
+    scalar& root
+) const
+{
+    flatHistory history(spring, state, root);
+    evaluateContact(pA, pB, xA, xB, history);
+}
+
+
+template<class CloudType>
+template<class History>
+inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
+(
+    typename CloudType::parcelType& pA,
+    typename CloudType::parcelType& pB,
+    const point& xA,
+    const point& xB,
+    History& history
+) const
+{
     const vector r_AB = xA - xB;
     const scalar rA = 0.5*pA.d();
     const scalar rB = 0.5*pB.d();
@@ -298,11 +441,7 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
          || delta <= releaseOverlap(Rstar)
          || (
                 !edem
-             && !pA.collisionRecords().checkPairRecord
-                (
-                    pB.origProc(),
-                    pB.origId()
-                )
+             && !history.inContact()
             )
         )
         {
@@ -320,7 +459,13 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
     if (gamma_ > 0)
     {
         cacheRstar(Rstar);
-        a = JKRContactLaw::contactRadiusCohesive(delta, Rstar, c_, cbrtcR_);
+        const scalar x =
+            JKRContactLaw::contactRootCohesive
+            (
+                delta, Rstar, c_, cbrtcR_, history.root()
+            );
+        history.setRoot(x);
+        a = x*x;
     }
     else
     {
@@ -342,20 +487,8 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
 
     const vector fN_AB = (FJKR - etaN*(U_AB & n))*n;
 
-    // Tangential (eqs 12, 14, 16), spring kept in A's record
-    vector& spring_AB =
-        pA.collisionRecords().matchPairRecord
-        (
-            pB.origProc(),
-            pB.origId()
-        ).collisionData();
-
-    vector& spring_BA =
-        pB.collisionRecords().matchPairRecord
-        (
-            pA.origProc(),
-            pA.origId()
-        ).collisionData();
+    // Tangential (eqs 12, 14, 16), spring as A's record keeps it
+    vector& spring_AB = history.spring();
 
     const vector Ut =
         U_AB - (U_AB & n)*n - ((rA*pA.omega() + rB*pB.omega()) ^ n);
@@ -371,7 +504,7 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
         (
             convention_, delta, spring_AB, n, Ut, St, etaT, mu_*load, deltaT
         );
-    spring_BA = -spring_AB;
+    history.setSpring(spring_AB);
 
     // Rolling resistance on the relative rolling angular velocity
     vector wRel = pA.omega() - pB.omega();

@@ -220,6 +220,25 @@ class PairHertzMindlinJKR
         //  carries no force
         scalar releaseOverlap(const scalar Rstar) const;
 
+        //- The contact law of a pair at Cartesian positions xA, xB, with
+        //  the pair's history (whether in contact, the tangential spring)
+        //  where History keeps it
+        template<class History>
+        inline void evaluateContact
+        (
+            typename CloudType::parcelType& pA,
+            typename CloudType::parcelType& pB,
+            const point& xA,
+            const point& xB,
+            History& history
+        ) const;
+
+        //- History in the collision records of both parcels
+        class recordHistory;
+
+        //- History in the caller's arrays
+        class flatHistory;
+
 
 public:
 
@@ -287,6 +306,26 @@ public:
             typename CloudType::parcelType& pB,
             const point& xA,
             const point& xB
+        ) const;
+
+        //- As evaluatePair(pA, pB, xA, xB) with the pair's history in the
+        //  caller's arrays instead of the collision records: the tangential
+        //  spring as pA's record holds it, and the state (bit 1: in
+        //  contact, as a record's existence; bit 2: touched this sub-step,
+        //  as a record's access), and the root sqrt(a) of the contact
+        //  radius of the last sub-step (0: none), from which the contact
+        //  radius is iterated: the same law and the same history, the
+        //  contact radius the same up to round-off; the caller expires
+        //  untouched contacts after each sub-step
+        void evaluatePair
+        (
+            typename CloudType::parcelType& pA,
+            typename CloudType::parcelType& pB,
+            const point& xA,
+            const point& xB,
+            vector& spring,
+            unsigned char& state,
+            scalar& root
         ) const;
 };
 
