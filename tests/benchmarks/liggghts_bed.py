@@ -31,6 +31,9 @@ Method
       with the pair history in the collision records at every sub-step
       (flatHistory no), the engine's other path. Loop time: the
       run's wall time less that of a one-step run of the same case.
+    In (b) and (c) the Rayleigh bound asks for ten sub-cycles a fluid step,
+    the Hertz bound of a fast parcel for more in some steps; the DEM steps
+    are those run (the sub-cycles of the log).
     Particle-steps per second = n x DEM steps / loop time; the figure is the
     median of three; peak memory is the largest resident set
     (/usr/bin/time -v). Ratios are against LIGGGHTS Hertz-Mindlin of the
@@ -268,13 +271,17 @@ def fbald_timed(case: Path, steps: int, cartesian: bool) -> tuple[float, float, 
     sub = FLUID_SUBCYCLES if cartesian else 1
     fluid_steps = steps // sub
     full, rss, log = fbald_run(case, fluid_steps, DT * sub)
-    if cartesian:
-        counts = set(re.findall(r"(\d+) move-collide subCycles \(Cartesian\)", log))
-        if counts != {str(sub)}:
-            raise RuntimeError(f"expected {sub} Cartesian sub-cycles a step in"
-                               f" {case}, the log has {sorted(counts)}")
-    startup, _, _ = fbald_run(case, 1, DT * sub)
-    return full - startup, rss, (fluid_steps - 1) * sub
+    startup, _, log1 = fbald_run(case, 1, DT * sub)
+    if not cartesian:
+        return full - startup, rss, fluid_steps - 1
+    # DEM steps as run: ten sub-cycles a step or more where the Hertz bound
+    # of a fast parcel asks for more
+    pat = r"(\d+) move-collide subCycles \(Cartesian\)"
+    counts = [int(v) for v in re.findall(pat, log)]
+    if len(counts) != fluid_steps or min(counts) < sub:
+        raise RuntimeError(f"expected {fluid_steps} steps of at least {sub}"
+                           f" Cartesian sub-cycles in {case}")
+    return full - startup, rss, sum(counts) - sum(int(v) for v in re.findall(pat, log1))
 
 
 # ------------------------------------------------------------------- main
