@@ -21,8 +21,8 @@ License
 #include "BinnedCollision.H"
 #include "PairModel.H"
 #include "WallModel.H"
-#include "PairHertzMindlinJKR.H"
-#include "WallHertzMindlin.H"
+#include "CartesianPairModel.H"
+#include "CartesianWallModel.H"
 #include "wallPolyPatch.H"
 #include "cyclicPolyPatch.H"
 #include "processorPolyPatch.H"
@@ -238,9 +238,8 @@ void Foam::BinnedCollision<CloudType>::checkSizes() const
 
     // A JKR pair interacts up to its release gap beyond touching (edem:
     // attraction from delta_c on approach)
-    const PairHertzMindlinJKR<CloudType>* jkrPtr =
-        isA<PairHertzMindlinJKR<CloudType>>(pairModel_());
-    const scalar gap = jkrPtr ? jkrPtr->separationDistance() : 0;
+    const CartesianPairModel<CloudType>* fastPtr = fastPair_;
+    const scalar gap = fastPtr ? fastPtr->separationDistance() : 0;
 
     if (dMax + gap > maxInteractionDistance_)
     {
@@ -840,7 +839,7 @@ bool Foam::BinnedCollision<CloudType>::useFlatHistory() const
     return
         flatHistoryEnabled_
      && externalPositions_
-     && isA<PairHertzMindlinJKR<CloudType>>(pairModel_());
+     && fastPair_;
 }
 
 
@@ -1008,10 +1007,9 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
     const scalar rangeSqr = sqr(maxInteractionDistance_);
     const PairModel<CloudType>& pairModel = pairModel_();
 
-    // The project's JKR model takes the positions computed here; any other
-    // model recomputes them from the barycentric coordinates
-    const PairHertzMindlinJKR<CloudType>* jkrPtr =
-        dynamic_cast<const PairHertzMindlinJKR<CloudType>*>(&pairModel);
+    // A model with the Cartesian fast path takes the positions computed
+    // here; any other recomputes them from the barycentric coordinates
+    const CartesianPairModel<CloudType>* fastPairPtr = fastPair_;
 
     const label nParcels = parcels_.size();
     for (label i = 0; i < nParcels; ++i)
@@ -1026,15 +1024,15 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
             {
                 if (historyTaken_)
                 {
-                    jkrPtr->evaluatePair
+                    fastPairPtr->evaluatePair
                     (
                         pA, *parcels_[j], x, positions_[j],
                         pairSpring_[s], pairState_[s], pairRoot_[s]
                     );
                 }
-                else if (jkrPtr)
+                else if (fastPairPtr)
                 {
-                    jkrPtr->evaluatePair(pA, *parcels_[j], x, positions_[j]);
+                    fastPairPtr->evaluatePair(pA, *parcels_[j], x, positions_[j]);
                 }
                 else
                 {
@@ -1057,9 +1055,9 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
                 const label h = haloNeighbours_[s];
                 if (magSqr(haloPositions_[h] - x) <= rangeSqr)
                 {
-                    if (jkrPtr)
+                    if (fastPairPtr)
                     {
-                        jkrPtr->evaluatePair
+                        fastPairPtr->evaluatePair
                         (
                             pA, halo_[h], x, haloPositions_[h]
                         );
@@ -1088,9 +1086,8 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
     const labelList& patchID = mesh.boundaryMesh().patchID();
     const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
 
-    // The project's wall model takes the positions computed here
-    const WallHertzMindlin<CloudType>* hertzWallPtr =
-        dynamic_cast<const WallHertzMindlin<CloudType>*>(&wallModel_());
+    // A wall model with the Cartesian fast path takes these positions
+    const CartesianWallModel<CloudType>* fastWallPtr = fastWall_;
 
     DynamicList<point> flatSitePoints;
     DynamicList<scalar> flatSiteExclusionDistancesSqr;
@@ -1220,9 +1217,9 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
             }
         }
 
-        if (hertzWallPtr)
+        if (fastWallPtr)
         {
-            hertzWallPtr->evaluateWall
+            fastWallPtr->evaluateWall
             (
                 p,
                 pos,
@@ -1259,6 +1256,8 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     CollisionModel<CloudType>(dict, owner, typeName),
     pairModel_(nullptr),
     wallModel_(nullptr),
+    fastPair_(nullptr),
+    fastWall_(nullptr),
     maxInteractionDistance_(0),
     skin_(0),
     binSize_(0),
@@ -1350,6 +1349,10 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
 
     pairModel_.reset(PairModel<CloudType>::New(coeffs, this->owner()).ptr());
     wallModel_.reset(WallModel<CloudType>::New(coeffs, this->owner()).ptr());
+    fastPair_ =
+        dynamic_cast<const CartesianPairModel<CloudType>*>(&pairModel_());
+    fastWall_ =
+        dynamic_cast<const CartesianWallModel<CloudType>*>(&wallModel_());
 
     Info<< "    " << typeName << ": maxInteractionDistance = "
         << maxInteractionDistance_ << " m, skin = " << skin_
@@ -1374,6 +1377,8 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     CollisionModel<CloudType>(cm),
     pairModel_(nullptr),
     wallModel_(nullptr),
+    fastPair_(nullptr),
+    fastWall_(nullptr),
     maxInteractionDistance_(cm.maxInteractionDistance_),
     skin_(cm.skin_),
     binSize_(cm.binSize_),
@@ -1408,17 +1413,16 @@ Foam::label Foam::BinnedCollision<CloudType>::nSubCycles() const
 
     if (pairModel_->controlsTimestep())
     {
-        const PairHertzMindlinJKR<CloudType>* jkrPtr =
-            isA<PairHertzMindlinJKR<CloudType>>(pairModel_());
+        const CartesianPairModel<CloudType>* fastPairPtr = fastPair_;
 
-        // The JKR model resolves the fastest particle that can touch
+        // A fast-path model resolves the fastest particle that can touch
         // another in this step; other models, the fastest particle
         label nPair = 1;
-        if (jkrPtr)
+        if (fastPairPtr)
         {
             const scalar separation =
-                returnReduce(jkrPtr->separationDistance(), maxOp<scalar>());
-            nPair = jkrPtr->nSubCycles(contactSpeed(separation));
+                returnReduce(fastPairPtr->separationDistance(), maxOp<scalar>());
+            nPair = fastPairPtr->nSubCycles(contactSpeed(separation));
         }
         else
         {
@@ -1447,8 +1451,7 @@ template<class CloudType>
 bool Foam::BinnedCollision<CloudType>::cartesianModels() const
 {
     return
-        isA<PairHertzMindlinJKR<CloudType>>(pairModel_())
-     && isA<WallHertzMindlin<CloudType>>(wallModel_());
+        fastPair_ && fastWall_;
 }
 
 

@@ -32,10 +32,12 @@ Description
 
     - Positions: the Cartesian position of every parcel is computed once a
       collision sub-step into a contiguous array (pairCollision computes it
-      for each candidate pair from the barycentric coordinates). The
-      project's pairHertzMindlinJKR takes these positions directly (the
-      same values, so the same arithmetic); other pair models are called
-      through the PairModel interface and recompute them.
+      for each candidate pair from the barycentric coordinates). A pair or
+      wall model with the Cartesian fast path (CartesianPairModel,
+      CartesianWallModel: pairHertzMindlinJKR, wallHertzMindlin) takes
+      these positions directly (the same values, so the same arithmetic);
+      other models are called through PairModel and WallModel and
+      recompute them.
     - Bins: a uniform grid over the parcels' bounds with bins no smaller
       than maxInteractionDistance + skin, so the 27 bins around a parcel's
       bin hold every parcel within that range (a bed fills a small part of
@@ -74,8 +76,8 @@ Description
     - Contact history lives in the parcels' collision records (tangential
       springs, JKR contact state), so it survives rebuilds, restarts and
       processor transfers; records not touched in a sub-step expire as
-      with pairCollision. In Cartesian sub-cycles with pairHertzMindlinJKR
-      the history of the listed real-real pairs is taken out of the
+      with pairCollision. In Cartesian sub-cycles with a fast-path pair
+      model the history of the listed real-real pairs is taken out of the
       records into arrays in neighbour-list order once a fluid step (and
       after a list build), used and expired there sub-step by sub-step by
       the same rules, and written back at the end of the fluid step
@@ -85,7 +87,7 @@ Description
       and, up to round-off, the same trajectories as with the history in
       the records (flatHistory no).
     - Sub-cycling: as pairCollision, the largest count the pair and wall
-      models ask for; pairHertzMindlinJKR is asked for the Hertz impact of
+      models ask for; a fast-path pair model is asked for the impact of
       the fastest parcel that can touch another within the fluid step
       (contactSpeed), not of the fastest parcel of the cloud.
 
@@ -147,6 +149,8 @@ SourceFiles
 #define BinnedCollision_H
 
 #include "CollisionModel.H"
+#include "CartesianPairModel.H"
+#include "CartesianWallModel.H"
 #include "WallSiteData.H"
 #include "DynamicList.H"
 #include "boundBox.H"
@@ -182,6 +186,11 @@ class BinnedCollision
         //- Pair and wall contact models
         autoPtr<PairModel<CloudType>> pairModel_;
         autoPtr<WallModel<CloudType>> wallModel_;
+
+        //- Their fast paths (Cartesian positions, history in arrays), or
+        //  nullptr for a model without
+        const CartesianPairModel<CloudType>* fastPair_;
+        const CartesianWallModel<CloudType>* fastWall_;
 
         //- Largest centre distance of an interacting pair
         scalar maxInteractionDistance_;
@@ -391,9 +400,10 @@ public:
         //- Evaluate the collisions of one sub-step
         virtual void collide();
 
-        //- Whether the pair and wall models take Cartesian positions
-        //  (pairHertzMindlinJKR, wallHertzMindlin): then the cloud may give
-        //  the positions itself (CartesianCollidingCloud)
+        //- Whether the pair and wall models have the Cartesian fast path
+        //  (CartesianPairModel, CartesianWallModel: pairHertzMindlinJKR,
+        //  wallHertzMindlin): then the cloud may give the positions itself
+        //  (CartesianCollidingCloud)
         bool cartesianModels() const;
 
         //- Take the parcels' positions from the cloud (in cloud order)

@@ -80,9 +80,9 @@ Foam::CartesianCollidingCloud<CloudType>::CartesianCollidingCloud
             FatalIOErrorInFunction(solutionDict)
                 << "Entry 'cartesianSubCycles' = yes in "
                 << solutionDict.name() << " needs collisionModel"
-                << " binnedCollision with pairModel pairHertzMindlinJKR and"
-                << " wallModel wallHertzMindlin (the models that take"
-                << " Cartesian positions); the case has collisionModel "
+                << " binnedCollision with pair and wall models that take"
+                << " Cartesian positions (pairModel pairHertzMindlinJKR,"
+                << " wallModel wallHertzMindlin); the case has collisionModel "
                 << this->collision().type() << exit(FatalIOError);
         }
         if (this->dispersion().type() != "none")

@@ -137,6 +137,7 @@ SourceFiles
 #define PairHertzMindlinJKR_H
 
 #include "PairModel.H"
+#include "CartesianPairModel.H"
 #include "JKRContactLaw.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -151,7 +152,8 @@ namespace Foam
 template<class CloudType>
 class PairHertzMindlinJKR
 :
-    public PairModel<CloudType>
+    public PairModel<CloudType>,
+    public CartesianPairModel<CloudType>
 {
     // Private data
 
@@ -277,7 +279,7 @@ public:
         //- Sub-cycles for a Hertz impact at speed UMagMax (a collision
         //  model that knows which particles can touch in the step gives
         //  the fastest of those) and the Rayleigh bound
-        label nSubCycles(const scalar UMagMax) const;
+        virtual label nSubCycles(const scalar UMagMax) const;
 
         //- The JKR convention
         JKRContactLaw::convention convention() const
@@ -288,7 +290,7 @@ public:
         //- Largest centre gap beyond rA + rB at which a pair of the cloud
         //  still interacts: minus the release overlap of the largest
         //  reduced radius
-        scalar separationDistance() const;
+        virtual scalar separationDistance() const;
 
         //- Evaluate the contact of a pair of parcels
         virtual void evaluatePair
@@ -300,7 +302,7 @@ public:
         //- Evaluate the contact of a pair of parcels whose Cartesian
         //  positions xA, xB the caller has computed (binnedCollision does
         //  so once a sub-step); the same arithmetic as evaluatePair(pA, pB)
-        void evaluatePair
+        virtual void evaluatePair
         (
             typename CloudType::parcelType& pA,
             typename CloudType::parcelType& pB,
@@ -317,7 +319,7 @@ public:
         //  radius is iterated: the same law and the same history, the
         //  contact radius the same up to round-off; the caller expires
         //  untouched contacts after each sub-step
-        void evaluatePair
+        virtual void evaluatePair
         (
             typename CloudType::parcelType& pA,
             typename CloudType::parcelType& pB,

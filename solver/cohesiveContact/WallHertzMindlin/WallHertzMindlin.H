@@ -78,6 +78,7 @@ SourceFiles
 #define WallHertzMindlin_H
 
 #include "WallModel.H"
+#include "CartesianWallModel.H"
 #include "JKRContactLaw.H"
 #include "boolList.H"
 
@@ -93,7 +94,8 @@ namespace Foam
 template<class CloudType>
 class WallHertzMindlin
 :
-    public WallModel<CloudType>
+    public WallModel<CloudType>,
+    public CartesianWallModel<CloudType>
 {
     // Private data
 
@@ -185,7 +187,7 @@ public:
 
         //- Calculate the wall interaction for a parcel whose Cartesian
         //  position x the caller has computed (binnedCollision)
-        void evaluateWall
+        virtual void evaluateWall
         (
             typename CloudType::parcelType& p,
             const point& x,
