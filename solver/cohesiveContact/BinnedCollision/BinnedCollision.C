@@ -21,8 +21,8 @@ License
 #include "BinnedCollision.H"
 #include "PairModel.H"
 #include "WallModel.H"
-#include "PairHertzMindlinJKR.H"
-#include "WallHertzMindlin.H"
+#include "CartesianPairModel.H"
+#include "CartesianWallModel.H"
 #include "wallPolyPatch.H"
 #include "cyclicPolyPatch.H"
 #include "processorPolyPatch.H"
@@ -238,9 +238,8 @@ void Foam::BinnedCollision<CloudType>::checkSizes() const
 
     // A JKR pair interacts up to its release gap beyond touching (edem:
     // attraction from delta_c on approach)
-    const PairHertzMindlinJKR<CloudType>* jkrPtr =
-        isA<PairHertzMindlinJKR<CloudType>>(pairModel_());
-    const scalar gap = jkrPtr ? jkrPtr->separationDistance() : 0;
+    const CartesianPairModel<CloudType>* fastPtr = fastPair_;
+    const scalar gap = fastPtr ? fastPtr->separationDistance() : 0;
 
     if (dMax + gap > maxInteractionDistance_)
     {
@@ -835,15 +834,182 @@ void Foam::BinnedCollision<CloudType>::buildHaloLists()
 
 
 template<class CloudType>
+bool Foam::BinnedCollision<CloudType>::useFlatHistory() const
+{
+    return
+        flatHistoryEnabled_
+     && externalPositions_
+     && fastPair_;
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::takeHistory()
+{
+    const label nParcels = parcels_.size();
+    const label nPairs = pairNeighbours_.size();
+
+    pairSpring_.setSize(nPairs);
+    pairSpring_ = Zero;
+    pairState_.setSize(nPairs);
+    pairState_ = 0;
+    pairRoot_.setSize(nPairs);
+    pairRoot_ = 0;
+
+    // Local parcels by their global identity (origProc, origId): any
+    // other partner of a record is a halo copy, whose pair stays in the
+    // records
+    HashTable<label, labelPair, Hash<labelPair>> local(2*nParcels);
+    for (label i = 0; i < nParcels; ++i)
+    {
+        local.insert(labelPair(parcels_[i]->origProc(), origIds_[i]), i);
+    }
+
+    DynamicList<label> keep;
+    for (label i = 0; i < nParcels; ++i)
+    {
+        collisionRecordList& records =
+            parcels_[i]->collisionRecords();
+        const auto& pairRecords = records.pairRecords();
+        if (pairRecords.empty())
+        {
+            continue;
+        }
+
+        keep.clear();
+        forAll(pairRecords, r)
+        {
+            const auto& rec = pairRecords[r];
+            const label k =
+                local.lookup
+                (
+                    labelPair(rec.origProcOfOther(), rec.origIdOfOther()),
+                    -1
+                );
+
+            // The pair's entry in the lower parcel's sorted row
+            label slot = -1;
+            if (k >= 0 && k != i)
+            {
+                const label a = min(i, k);
+                const label b = max(i, k);
+                const label* first = pairNeighbours_.cdata() + pairStart_[a];
+                const label* last =
+                    pairNeighbours_.cdata() + pairStart_[a + 1];
+                const label* it = std::lower_bound(first, last, b);
+                if (it != last && *it == b)
+                {
+                    slot = pairStart_[a] + label(it - first);
+                }
+            }
+
+            if (slot < 0)
+            {
+                keep.append(r);
+                continue;
+            }
+
+            pairState_[slot] = 1;
+            if (i < k)
+            {
+                pairSpring_[slot] = rec.collisionData();
+            }
+        }
+
+        if (keep.size() == pairRecords.size())
+        {
+            continue;
+        }
+
+        labelField accessed(keep.size());
+        labelField origProc(keep.size());
+        labelField origId(keep.size());
+        vectorField data(keep.size());
+        forAll(keep, q)
+        {
+            const auto& rec = pairRecords[keep[q]];
+            accessed[q] = rec.accessed();
+            origProc[q] = rec.origProcOfOther();
+            origId[q] = rec.origIdOfOther();
+            data[q] = rec.collisionData();
+        }
+
+        records =
+            collisionRecordList
+            (
+                accessed,
+                origProc,
+                origId,
+                data,
+                records.wallAccessed(),
+                records.wallPRel(),
+                records.wallData()
+            );
+    }
+
+    historyTaken_ = true;
+
+    if (debug)
+    {
+        label nContacts = 0;
+        for (const unsigned char state : pairState_)
+        {
+            nContacts += (state & 1);
+        }
+        Info<< "    " << typeName << ": pair history of " << nContacts
+            << " contacts in arrays" << endl;
+    }
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::returnHistory()
+{
+    const label nParcels = parcels_.size();
+    for (label i = 0; i < nParcels; ++i)
+    {
+        parcelType& pA = *parcels_[i];
+        for (label s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
+        {
+            if (!(pairState_[s] & 1))
+            {
+                continue;
+            }
+            parcelType& pB = *parcels_[pairNeighbours_[s]];
+
+            auto& recA =
+                pA.collisionRecords().matchPairRecord
+                (
+                    pB.origProc(),
+                    pB.origId()
+                );
+            recA.collisionData() = pairSpring_[s];
+            recA.setUnaccessed();
+
+            auto& recB =
+                pB.collisionRecords().matchPairRecord
+                (
+                    pA.origProc(),
+                    pA.origId()
+                );
+            recB.collisionData() = -pairSpring_[s];
+            recB.setUnaccessed();
+        }
+    }
+
+    historyTaken_ = false;
+}
+
+
+template<class CloudType>
 void Foam::BinnedCollision<CloudType>::pairInteraction()
 {
     const scalar rangeSqr = sqr(maxInteractionDistance_);
     const PairModel<CloudType>& pairModel = pairModel_();
 
-    // The project's JKR model takes the positions computed here; any other
-    // model recomputes them from the barycentric coordinates
-    const PairHertzMindlinJKR<CloudType>* jkrPtr =
-        dynamic_cast<const PairHertzMindlinJKR<CloudType>*>(&pairModel);
+    // A model with the Cartesian fast path takes the positions computed
+    // here; any other recomputes them from the barycentric coordinates
+    const CartesianPairModel<CloudType>* fastPairPtr = fastPair_;
 
     const label nParcels = parcels_.size();
     for (label i = 0; i < nParcels; ++i)
@@ -856,9 +1022,17 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
             const label j = pairNeighbours_[s];
             if (magSqr(positions_[j] - x) <= rangeSqr)
             {
-                if (jkrPtr)
+                if (historyTaken_)
                 {
-                    jkrPtr->evaluatePair(pA, *parcels_[j], x, positions_[j]);
+                    fastPairPtr->evaluatePair
+                    (
+                        pA, *parcels_[j], x, positions_[j],
+                        pairSpring_[s], pairState_[s], pairRoot_[s]
+                    );
+                }
+                else if (fastPairPtr)
+                {
+                    fastPairPtr->evaluatePair(pA, *parcels_[j], x, positions_[j]);
                 }
                 else
                 {
@@ -881,9 +1055,9 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
                 const label h = haloNeighbours_[s];
                 if (magSqr(haloPositions_[h] - x) <= rangeSqr)
                 {
-                    if (jkrPtr)
+                    if (fastPairPtr)
                     {
-                        jkrPtr->evaluatePair
+                        fastPairPtr->evaluatePair
                         (
                             pA, halo_[h], x, haloPositions_[h]
                         );
@@ -912,9 +1086,8 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
     const labelList& patchID = mesh.boundaryMesh().patchID();
     const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
 
-    // The project's wall model takes the positions computed here
-    const WallHertzMindlin<CloudType>* hertzWallPtr =
-        dynamic_cast<const WallHertzMindlin<CloudType>*>(&wallModel_());
+    // A wall model with the Cartesian fast path takes these positions
+    const CartesianWallModel<CloudType>* fastWallPtr = fastWall_;
 
     DynamicList<point> flatSitePoints;
     DynamicList<scalar> flatSiteExclusionDistancesSqr;
@@ -1044,9 +1217,9 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
             }
         }
 
-        if (hertzWallPtr)
+        if (fastWallPtr)
         {
-            hertzWallPtr->evaluateWall
+            fastWallPtr->evaluateWall
             (
                 p,
                 pos,
@@ -1083,6 +1256,8 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     CollisionModel<CloudType>(dict, owner, typeName),
     pairModel_(nullptr),
     wallModel_(nullptr),
+    fastPair_(nullptr),
+    fastWall_(nullptr),
     maxInteractionDistance_(0),
     skin_(0),
     binSize_(0),
@@ -1095,6 +1270,11 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
             true
         )
     ),
+    flatHistoryEnabled_
+    (
+        this->coeffDict().template lookupOrDefault<bool>("flatHistory", true)
+    ),
+    historyTaken_(false),
     valid_(false),
     nSteps_(0),
     nBuilds_(0),
@@ -1169,12 +1349,22 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
 
     pairModel_.reset(PairModel<CloudType>::New(coeffs, this->owner()).ptr());
     wallModel_.reset(WallModel<CloudType>::New(coeffs, this->owner()).ptr());
+    fastPair_ =
+        dynamic_cast<const CartesianPairModel<CloudType>*>(&pairModel_());
+    fastWall_ =
+        dynamic_cast<const CartesianWallModel<CloudType>*>(&wallModel_());
 
     Info<< "    " << typeName << ": maxInteractionDistance = "
         << maxInteractionDistance_ << " m, skin = " << skin_
         << " m, bin size >= " << binSize_ << " m, wall data from field "
         << UName_ << ", particle walls beyond the wall patches "
-        << particleWalls << nl;
+        << particleWalls << ", pair history in "
+        << (
+               flatHistoryEnabled_
+             ? "arrays during Cartesian sub-cycles"
+             : "the records"
+           )
+        << nl;
 }
 
 
@@ -1187,12 +1377,16 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     CollisionModel<CloudType>(cm),
     pairModel_(nullptr),
     wallModel_(nullptr),
+    fastPair_(nullptr),
+    fastWall_(nullptr),
     maxInteractionDistance_(cm.maxInteractionDistance_),
     skin_(cm.skin_),
     binSize_(cm.binSize_),
     UName_(cm.UName_),
     analyticWallMotion_(cm.analyticWallMotion_),
     particleWall_(cm.particleWall_),
+    flatHistoryEnabled_(cm.flatHistoryEnabled_),
+    historyTaken_(false),
     valid_(false),
     nSteps_(0),
     nBuilds_(0),
@@ -1219,17 +1413,16 @@ Foam::label Foam::BinnedCollision<CloudType>::nSubCycles() const
 
     if (pairModel_->controlsTimestep())
     {
-        const PairHertzMindlinJKR<CloudType>* jkrPtr =
-            isA<PairHertzMindlinJKR<CloudType>>(pairModel_());
+        const CartesianPairModel<CloudType>* fastPairPtr = fastPair_;
 
-        // The JKR model resolves the fastest particle that can touch
+        // A fast-path model resolves the fastest particle that can touch
         // another in this step; other models, the fastest particle
         label nPair = 1;
-        if (jkrPtr)
+        if (fastPairPtr)
         {
             const scalar separation =
-                returnReduce(jkrPtr->separationDistance(), maxOp<scalar>());
-            nPair = jkrPtr->nSubCycles(contactSpeed(separation));
+                returnReduce(fastPairPtr->separationDistance(), maxOp<scalar>());
+            nPair = fastPairPtr->nSubCycles(contactSpeed(separation));
         }
         else
         {
@@ -1258,8 +1451,7 @@ template<class CloudType>
 bool Foam::BinnedCollision<CloudType>::cartesianModels() const
 {
     return
-        isA<PairHertzMindlinJKR<CloudType>>(pairModel_())
-     && isA<WallHertzMindlin<CloudType>>(wallModel_());
+        fastPair_ && fastWall_;
 }
 
 
@@ -1269,6 +1461,10 @@ void Foam::BinnedCollision<CloudType>::setPositions
     const UList<point>* positions
 )
 {
+    if (!positions && historyTaken_)
+    {
+        returnHistory();
+    }
     externalPositions_ = positions;
 }
 
@@ -1428,6 +1624,14 @@ void Foam::BinnedCollision<CloudType>::collide()
 {
     const bool sameParcels = gatherParcels();
 
+    if (historyTaken_ && !sameParcels)
+    {
+        // The arrays refer to the parcels of the fluid step's start
+        FatalErrorInFunction
+            << "the parcels changed within the Cartesian sub-cycles of a"
+            << " fluid step" << abort(FatalError);
+    }
+
     updateWallMotion();
 
     bool rebuild = true;
@@ -1446,6 +1650,11 @@ void Foam::BinnedCollision<CloudType>::collide()
 
     if (rebuildWalls)
     {
+        if (rebuild && historyTaken_)
+        {
+            // The arrays follow the pair list's order
+            returnHistory();
+        }
         buildLists(rebuild, rebuildWalls);
     }
 
@@ -1458,14 +1667,40 @@ void Foam::BinnedCollision<CloudType>::collide()
         }
     }
 
+    if (!historyTaken_ && useFlatHistory())
+    {
+        takeHistory();
+    }
+
     pairInteraction();
 
     wallInteraction();
 
-    // Records not touched this sub-step expire, as in pairCollision
+    // Contacts not touched this sub-step expire, as in pairCollision
+    if (historyTaken_)
+    {
+        forAll(pairState_, s)
+        {
+            if (pairState_[s] == 1)
+            {
+                pairState_[s] = 0;
+                pairSpring_[s] = Zero;
+                pairRoot_[s] = 0;
+            }
+            else
+            {
+                pairState_[s] &= 1;
+            }
+        }
+    }
     for (parcelType& p : this->owner())
     {
-        p.collisionRecords().update();
+        collisionRecordList& records =
+            p.collisionRecords();
+        if (records.pairRecords().size() || records.wallRecords().size())
+        {
+            records.update();
+        }
     }
 
     ++nSteps_;

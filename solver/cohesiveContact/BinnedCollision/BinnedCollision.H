@@ -32,10 +32,12 @@ Description
 
     - Positions: the Cartesian position of every parcel is computed once a
       collision sub-step into a contiguous array (pairCollision computes it
-      for each candidate pair from the barycentric coordinates). The
-      project's pairHertzMindlinJKR takes these positions directly (the
-      same values, so the same arithmetic); other pair models are called
-      through the PairModel interface and recompute them.
+      for each candidate pair from the barycentric coordinates). A pair or
+      wall model with the Cartesian fast path (CartesianPairModel,
+      CartesianWallModel: pairHertzMindlinJKR, wallHertzMindlin) takes
+      these positions directly (the same values, so the same arithmetic);
+      other models are called through PairModel and WallModel and
+      recompute them.
     - Bins: a uniform grid over the parcels' bounds with bins no smaller
       than maxInteractionDistance + skin, so the 27 bins around a parcel's
       bin hold every parcel within that range (a bed fills a small part of
@@ -71,11 +73,21 @@ Description
       velocity of that time (ultrasonicWallDisplacement::wallMotion);
       analyticWallMotion no turns this off (mesh faces and U as
       pairCollision). The envelope covers that offset.
-    - Contact history stays in the parcels' collision records (tangential
-      springs, JKR contact state), so it survives rebuilds and restarts;
-      records not touched in a sub-step expire as with pairCollision.
+    - Contact history lives in the parcels' collision records (tangential
+      springs, JKR contact state), so it survives rebuilds, restarts and
+      processor transfers; records not touched in a sub-step expire as
+      with pairCollision. In Cartesian sub-cycles with a fast-path pair
+      model the history of the listed real-real pairs is taken out of the
+      records into arrays in neighbour-list order once a fluid step (and
+      after a list build), used and expired there sub-step by sub-step by
+      the same rules, and written back at the end of the fluid step
+      (before a list build): no record search inside the sub-cycles. The
+      JKR contact radius of a pair in contact is iterated from its value
+      of the last sub-step (one or two Halley steps). The same contacts
+      and, up to round-off, the same trajectories as with the history in
+      the records (flatHistory no).
     - Sub-cycling: as pairCollision, the largest count the pair and wall
-      models ask for; pairHertzMindlinJKR is asked for the Hertz impact of
+      models ask for; a fast-path pair model is asked for the impact of
       the fastest parcel that can touch another within the fluid step
       (contactSpeed), not of the fastest parcel of the cloud.
 
@@ -116,6 +128,8 @@ Usage
                                 // walls at the sub-step time
             particleWalls (inlet);  // optional (default ()): patches that
                                 // are walls for the particles only
+            flatHistory yes;    // optional (default yes): pair history
+                                // in arrays during Cartesian sub-cycles
 
             pairModel   pairHertzMindlinJKR;
             pairHertzMindlinJKRCoeffs { ... }
@@ -135,6 +149,8 @@ SourceFiles
 #define BinnedCollision_H
 
 #include "CollisionModel.H"
+#include "CartesianPairModel.H"
+#include "CartesianWallModel.H"
 #include "WallSiteData.H"
 #include "DynamicList.H"
 #include "boundBox.H"
@@ -170,6 +186,11 @@ class BinnedCollision
         //- Pair and wall contact models
         autoPtr<PairModel<CloudType>> pairModel_;
         autoPtr<WallModel<CloudType>> wallModel_;
+
+        //- Their fast paths (Cartesian positions, history in arrays), or
+        //  nullptr for a model without
+        const CartesianPairModel<CloudType>* fastPair_;
+        const CartesianWallModel<CloudType>* fastWall_;
 
         //- Largest centre distance of an interacting pair
         scalar maxInteractionDistance_;
@@ -240,6 +261,22 @@ class BinnedCollision
         DynamicList<label> haloStart_;
         DynamicList<label> haloNeighbours_;
 
+        //- Cartesian sub-cycles: the contact history of the listed pairs
+        //  in the engine's arrays for the whole fluid step (entry
+        //  flatHistory, default yes), in the collision records otherwise
+        bool flatHistoryEnabled_;
+
+        //- The history of the listed real-real pairs in neighbour-list
+        //  order while taken from the records: the tangential spring as
+        //  the lower parcel's record holds it, the state (bit 1 in
+        //  contact, bit 2 touched this sub-step) and the root sqrt(a) of
+        //  the JKR contact radius of the last sub-step, the start of the
+        //  next one's iteration
+        DynamicList<vector> pairSpring_;
+        DynamicList<unsigned char> pairState_;
+        DynamicList<scalar> pairRoot_;
+        bool historyTaken_;
+
         //- Parcel ordering of the last build still valid
         bool valid_;
 
@@ -285,6 +322,18 @@ class BinnedCollision
 
         //- Parallel: list the real-halo pairs at a build
         void buildHaloLists();
+
+        //- Whether this sub-step keeps the pair history in the arrays
+        bool useFlatHistory() const;
+
+        //- Move the history of the listed real-real pairs from the
+        //  parcels' collision records into the arrays (the records keep
+        //  the pairs with halo copies and the wall contacts)
+        void takeHistory();
+
+        //- Write the arrays' history back into the collision records
+        //  (both parcels of a pair, unaccessed as after a sub-step)
+        void returnHistory();
 
         //- Evaluate the listed pairs (real-real, then real-halo)
         void pairInteraction();
@@ -351,13 +400,15 @@ public:
         //- Evaluate the collisions of one sub-step
         virtual void collide();
 
-        //- Whether the pair and wall models take Cartesian positions
-        //  (pairHertzMindlinJKR, wallHertzMindlin): then the cloud may give
-        //  the positions itself (CartesianCollidingCloud)
+        //- Whether the pair and wall models have the Cartesian fast path
+        //  (CartesianPairModel, CartesianWallModel: pairHertzMindlinJKR,
+        //  wallHertzMindlin): then the cloud may give the positions itself
+        //  (CartesianCollidingCloud)
         bool cartesianModels() const;
 
         //- Take the parcels' positions from the cloud (in cloud order)
-        //  until called with nullptr
+        //  until called with nullptr, which ends the sub-cycles of a fluid
+        //  step (the pair history goes back into the collision records)
         void setPositions(const UList<point>* positions);
 };
 

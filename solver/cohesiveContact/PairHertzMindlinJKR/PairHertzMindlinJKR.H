@@ -137,6 +137,7 @@ SourceFiles
 #define PairHertzMindlinJKR_H
 
 #include "PairModel.H"
+#include "CartesianPairModel.H"
 #include "JKRContactLaw.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -151,7 +152,8 @@ namespace Foam
 template<class CloudType>
 class PairHertzMindlinJKR
 :
-    public PairModel<CloudType>
+    public PairModel<CloudType>,
+    public CartesianPairModel<CloudType>
 {
     // Private data
 
@@ -220,6 +222,25 @@ class PairHertzMindlinJKR
         //  carries no force
         scalar releaseOverlap(const scalar Rstar) const;
 
+        //- The contact law of a pair at Cartesian positions xA, xB, with
+        //  the pair's history (whether in contact, the tangential spring)
+        //  where History keeps it
+        template<class History>
+        inline void evaluateContact
+        (
+            typename CloudType::parcelType& pA,
+            typename CloudType::parcelType& pB,
+            const point& xA,
+            const point& xB,
+            History& history
+        ) const;
+
+        //- History in the collision records of both parcels
+        class recordHistory;
+
+        //- History in the caller's arrays
+        class flatHistory;
+
 
 public:
 
@@ -258,7 +279,7 @@ public:
         //- Sub-cycles for a Hertz impact at speed UMagMax (a collision
         //  model that knows which particles can touch in the step gives
         //  the fastest of those) and the Rayleigh bound
-        label nSubCycles(const scalar UMagMax) const;
+        virtual label nSubCycles(const scalar UMagMax) const;
 
         //- The JKR convention
         JKRContactLaw::convention convention() const
@@ -269,7 +290,7 @@ public:
         //- Largest centre gap beyond rA + rB at which a pair of the cloud
         //  still interacts: minus the release overlap of the largest
         //  reduced radius
-        scalar separationDistance() const;
+        virtual scalar separationDistance() const;
 
         //- Evaluate the contact of a pair of parcels
         virtual void evaluatePair
@@ -281,12 +302,32 @@ public:
         //- Evaluate the contact of a pair of parcels whose Cartesian
         //  positions xA, xB the caller has computed (binnedCollision does
         //  so once a sub-step); the same arithmetic as evaluatePair(pA, pB)
-        void evaluatePair
+        virtual void evaluatePair
         (
             typename CloudType::parcelType& pA,
             typename CloudType::parcelType& pB,
             const point& xA,
             const point& xB
+        ) const;
+
+        //- As evaluatePair(pA, pB, xA, xB) with the pair's history in the
+        //  caller's arrays instead of the collision records: the tangential
+        //  spring as pA's record holds it, and the state (bit 1: in
+        //  contact, as a record's existence; bit 2: touched this sub-step,
+        //  as a record's access), and the root sqrt(a) of the contact
+        //  radius of the last sub-step (0: none), from which the contact
+        //  radius is iterated: the same law and the same history, the
+        //  contact radius the same up to round-off; the caller expires
+        //  untouched contacts after each sub-step
+        virtual void evaluatePair
+        (
+            typename CloudType::parcelType& pA,
+            typename CloudType::parcelType& pB,
+            const point& xA,
+            const point& xB,
+            vector& spring,
+            unsigned char& state,
+            scalar& root
         ) const;
 };
 
