@@ -19,7 +19,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "couplingSmoothing.H"
-#include "IOdictionary.H"
+#include "optionalDictionary.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -50,22 +50,7 @@ Foam::autoPtr<Foam::couplingSmoothing> Foam::couplingSmoothing::New
     const fvMesh& mesh
 )
 {
-    IOobject io
-    (
-        "couplingProperties",
-        mesh.time().constant(),
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-
-    if (!io.typeHeaderOk<IOdictionary>(true))
-    {
-        return New(mesh, dictionary());
-    }
-
-    return New(mesh, IOdictionary(io));
+    return New(mesh, optionalConstantDictionary(mesh, "couplingProperties"));
 }
 
 

@@ -19,7 +19,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "gasCompressibility.H"
-#include "IOdictionary.H"
+#include "optionalDictionary.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -56,22 +56,7 @@ Foam::autoPtr<Foam::gasCompressibility> Foam::gasCompressibility::New
     const fvMesh& mesh
 )
 {
-    IOobject io
-    (
-        "gasProperties",
-        mesh.time().constant(),
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-
-    if (!io.typeHeaderOk<IOdictionary>(true))
-    {
-        return New(mesh, dictionary());
-    }
-
-    return New(mesh, IOdictionary(io));
+    return New(mesh, optionalConstantDictionary(mesh, "gasProperties"));
 }
 
 
