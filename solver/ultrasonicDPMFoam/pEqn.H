@@ -39,11 +39,11 @@
     // The flux the pressure boundary conditions must give
     constrainPressure(p, Uc, phiHbyA, rAUcf);
 
+    surfaceScalarField phiHbyARelative(phiHbyA);
+    fvc::makeRelative(phiHbyARelative, Uc);
+
     while (pimple.correctNonOrthogonal())
     {
-        surfaceScalarField phiHbyARelative(phiHbyA);
-        fvc::makeRelative(phiHbyARelative, Uc);
-
         fvScalarMatrix pEqn
         (
             fvm::laplacian(alphacf*rAUcf, p)
