@@ -117,11 +117,12 @@ def written_times(case: Path | str) -> list[float]:
     case = Path(case)
     out = set()
     for folder in [case, *processor_folders(case)]:
-        out.update(float(t.name) for t in _times(folder)[1:])
+        out.update(float(t.name) for t in time_folders(folder)[1:])
     return sorted(out)
 
 
-def _times(folder: Path) -> list[Path]:
+def time_folders(folder: Path) -> list[Path]:
+    """The time folders of a case or processor folder, earliest first."""
     out = []
     for p in folder.iterdir():
         try:
@@ -159,7 +160,7 @@ def clean_results(case: Path | str) -> list[Path]:
     packing made another way (fbald mesh, a user's file) stays.
     """
     case = Path(case)
-    gone = _times(case)[1:] + processor_folders(case)
+    gone = time_folders(case)[1:] + processor_folders(case)
     gone += [case / "postProcessing", case / RECORD]
     made = {"log.blockMesh": case / "constant" / "polyMesh",
             "log.packing": case / "constant" / "kinematicCloudPositions"}

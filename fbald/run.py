@@ -51,15 +51,7 @@ def case_folders(names: list[str]) -> list[Path]:
 
 
 def time_dirs(folder: Path) -> list[float]:
-    out = []
-    for p in folder.iterdir():
-        try:
-            t = float(p.name)
-        except ValueError:
-            continue
-        if p.is_dir():
-            out.append(t)
-    return sorted(out)
+    return [float(p.name) for p in inputs.time_folders(folder)]
 
 
 def processor_count(case: Path) -> int:

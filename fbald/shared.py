@@ -19,6 +19,7 @@ import math
 import shutil
 from pathlib import Path
 
+from .inputs import time_folders
 from .parameters import parse, read_parameters
 
 STATE = Path("system") / "fluidizedState"
@@ -54,9 +55,8 @@ class SharedStateError(RuntimeError):
 
 def mismatch(base: dict, case: dict) -> list[str]:
     """The parameters in which ``case`` may not differ from ``base`` but does."""
-    out = [k for k in sorted(base.keys() | case.keys())
-           if k not in MAY_DIFFER and base.get(k) != case.get(k)]
-    return out
+    return [k for k in sorted(base.keys() | case.keys())
+            if k not in MAY_DIFFER and base.get(k) != case.get(k)]
 
 
 def whole_multiple(span: float, step: float) -> bool:
@@ -99,13 +99,9 @@ def source(case: Path | str) -> tuple[Path, float] | None:
 
 
 def time_folder(case: Path, t: float) -> Path | None:
-    for p in case.iterdir():
-        try:
-            if p.is_dir() and math.isclose(float(p.name), t, rel_tol=1e-9, abs_tol=1e-15):
-                return p
-        except ValueError:
-            continue
-    return None
+    """The case's written time folder at t (s), or None."""
+    return next((p for p in time_folders(case)
+                 if math.isclose(float(p.name), t, rel_tol=1e-9, abs_tol=1e-15)), None)
 
 
 def digest(folder: Path) -> str:
@@ -136,9 +132,9 @@ def start_from_state(case: Path | str, run_base) -> str:
         raise SharedStateError(f"{state}: no contact records (a run on several ranks, "
                                f"reconstructed); run {base} serially for a shared start")
     shutil.copytree(state, case / state.name)
-    for rel in ("constant/kinematicCloudPositions",):
-        if not (case / rel).exists():
-            shutil.copy2(base / rel, case / rel)
+    positions = Path("constant") / "kinematicCloudPositions"
+    if not (case / positions).exists():
+        shutil.copy2(base / positions, case / positions)
     # the wall's mesh-motion field, which a still base does not write
     motion = case / "0" / "pointDisplacement"
     if motion.is_file() and not (case / state.name / "pointDisplacement").exists():
