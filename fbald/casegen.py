@@ -122,15 +122,18 @@ def case_parameters(lib: dict, library_path: Path, name: str, fidelity: str) -> 
         checks.check_value("vibrationStart", p["vibrationStart"], checks.SPECS["vibrationStart"])
         p["endTime"] = p["vibrationStart"] + periods / p["frequency"]
     p["meshMotion"] = "dynamicMotionSolverFvMesh" if p["amplitude"] > 0 else "staticFvMesh"
-    sim = gen.get("simulationType", "auto")
-    if "simulationType" not in lib["cases"][name] and "simulationType" not in fid:
-        p["simulationType"] = "laminar"   # for scene to evaluate the rest
+    # the choices the generator makes unless the library sets them, from
+    # the scene of a checked parameter set
+    picks = [key for key in ("simulationType", "gasModel")
+             if key not in lib["cases"][name] and key not in fid]
+    if picks:
+        if "simulationType" in picks:
+            p["simulationType"] = "laminar"   # for scene to evaluate the rest
         checks.check(p)
-        p["simulationType"] = scene.simulation_type(p) if sim == "auto" else sim
-    gas = gen.get("gasModel", "auto")
-    if "gasModel" not in lib["cases"][name] and "gasModel" not in fid:
-        checks.check(p)
-        p["gasModel"] = scene.gas_model(p) if gas == "auto" else gas
+        rules = {"simulationType": scene.simulation_type, "gasModel": scene.gas_model}
+        for key in picks:
+            choice = gen.get(key, "auto")
+            p[key] = rules[key](p) if choice == "auto" else choice
     checks.check(p)
     return p
 
