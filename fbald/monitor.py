@@ -70,10 +70,10 @@ def snapshot(case: Path) -> dict:
     p = read_parameters(case)
     rho = p["pGas"] / (p["RGas"] * p["TGas"])
     out = {"time": solver_time(case / f"log.{SOLVER}"), "endTime": p["endTime"]}
-    row = last_row(latest_file(case, "pressureDrop", "fieldValueDelta.dat"))
-    out["dp"] = row[1] if row else None
+    # the whole pressure-drop history: its last row, and since when it is
+    # steady (None: not yet, or too few samples to tell)
     dp = readers.read_dat(case, "pressureDrop", "fieldValueDelta.dat")
-    # None: not steady yet (or too few samples to tell)
+    out["dp"] = float(dp["c1"].iloc[-1]) if dp is not None else None
     out["dpSteadySince"] = (stationarity.steady_since(dp["time"].to_numpy(), dp["c1"].to_numpy())
                             if dp is not None else None)
     row = last_row(latest_file(case, "bedHeight", "fieldExtents.dat"))
