@@ -180,12 +180,17 @@ def build(dest: Path | str, model: str, setup: Setup) -> Path:
     return dest
 
 
+def add_function(case: Path, name: str, include: str) -> None:
+    """Add a function object, the dictionary file ``include``, to the
+    case's functions."""
+    control = case / "system" / "controlDict"
+    entry = f'    {name} {{ #include "{include}" }}'
+    control.write_text(control.read_text().replace("functions\n{", "functions\n{\n" + entry, 1))
+
+
 def add_monitor(case: Path, name: str) -> None:
     """Add the project's postProcessing/<name> to the case's functions."""
-    control = case / "system" / "controlDict"
-    text = control.read_text()
-    entry = f'    {name} {{ #include "$FBALD_ROOT/postProcessing/{name}" }}'
-    control.write_text(text.replace("functions\n{", "functions\n{\n" + entry, 1))
+    add_function(case, name, f"$FBALD_ROOT/postProcessing/{name}")
 
 
 FLUX_MONITOR = """type            surfaceFieldValue;
@@ -205,9 +210,7 @@ def add_flux_monitors(case: Path) -> None:
     """inletFlux and outletFlux: the gas's volume flux through each (m3/s)."""
     for patch in ("inlet", "outlet"):
         (case / "system" / f"{patch}Flux").write_text(FLUX_MONITOR.format(patch=patch))
-        control = case / "system" / "controlDict"
-        control.write_text(control.read_text().replace(
-            "functions\n{", f'functions\n{{\n    {patch}Flux {{ #include "{patch}Flux" }}', 1))
+        add_function(case, f"{patch}Flux", f"{patch}Flux")
 
 
 def set_time_scheme(case: Path, scheme: str) -> None:
@@ -331,10 +334,7 @@ def closed_column(dest: Path | str, pulse: Pulse, time_scheme: str = "backward")
     x = p["Lx"] / 2
     points = "\n".join(f"    ({x} {p['Ly'] / 2} {z})" for z in pulse.probes)
     (dest / "system" / "pulseProbes").write_text(PROBES.format(points=points))
-    control = dest / "system" / "controlDict"
-    text = control.read_text()
-    text = text.replace("functions\n{", "functions\n{\n    pulseProbes { #include \"pulseProbes\" }", 1)
-    control.write_text(text)
+    add_function(dest, "pulseProbes", "pulseProbes")
     set_time_scheme(dest, time_scheme)
     run_app("blockMesh", dest)
     run_app("postProcess", dest, "-func", "writeCellCentres", "-time", "0")
