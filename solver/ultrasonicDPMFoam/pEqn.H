@@ -42,6 +42,7 @@
     surfaceScalarField phiHbyARelative(phiHbyA);
     fvc::makeRelative(phiHbyARelative, Uc);
 
+    bool firstNonOrth = true;
     while (pimple.correctNonOrthogonal())
     {
         fvScalarMatrix pEqn
@@ -60,7 +61,14 @@
             pEqn.setReference(pRefCell, pRefValue);
         }
 
-        pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
+        const scalar residual =
+            pEqn.solve(mesh.solver(p.select(pFinalCorrector))).initialResidual();
+
+        if (firstNonOrth)
+        {
+            pInitialResidual = residual;
+            firstNonOrth = false;
+        }
 
         if (pimple.finalNonOrthogonalIter())
         {

@@ -65,6 +65,7 @@ Usage
 #include "meshObjectHold.H"
 #include "couplingSmoothing.H"
 #include "gasCompressibility.H"
+#include "boundedEntry.H"
 
 // Upstream's createFields.H names the cloud type through this macro: the
 // colliding cloud with Cartesian DEM sub-cycles (cartesianSubCycles)
@@ -163,8 +164,7 @@ int main(int argc, char *argv[])
         // Upstream's order: the parcels tracked through the moving mesh
         if (!frozenMeshTracking)
         {
-            Info<< "Evolving " << kinematicCloud.name() << endl;
-            kinematicCloud.evolve();
+            #include "evolveCloud.H"
         }
         #include "cloudHealthGuard.H"
 
@@ -175,10 +175,7 @@ int main(int argc, char *argv[])
         {
             #include "UcEqn.H"
 
-            while (pimple.correct())
-            {
-                #include "pEqn.H"
-            }
+            #include "pressureCorrectors.H"
 
             #include "correctTurbulence.H"
         }
