@@ -16,8 +16,7 @@
 {
     const bool wasMoving = mesh.moving(false);
 
-    Info<< "Evolving " << kinematicCloud.name() << endl;
-    kinematicCloud.evolve();
+    #include "evolveCloud.H"
 
     // Global positions to keep over the mesh update (relocateCloud.H), and
     // upstream's copy for a topology change

@@ -34,12 +34,12 @@ sys.path.insert(0, str(HERE.parents[1]))
 sys.path.insert(0, str(HERE))
 
 from sweep_points import Point, bed_parameters  # noqa: E402
+from speed_error import solver_id  # noqa: E402
 from sweep_runs import run_sweep  # noqa: E402
 
 from fbald.post import tradeoff  # noqa: E402
 
 RESULTS = HERE / "results"
-BED = "smoke"
 SEEDS = (1, 2)
 
 
@@ -53,10 +53,11 @@ def mesh_for(cells_per_d: float, base: dict) -> dict:
             "nzVibrating": nzv, "nzAbove": nz - nzv}
 
 
-def points(cells: list[float], bandwidth: float, none_down_to: float = 0) -> list[Point]:
-    base = bed_parameters(BED, {})
+def points(bed: str, cells: list[float], bandwidth: float, settings: tuple,
+           none_down_to: float = 0) -> list[Point]:
+    base = bed_parameters(bed, {})
     out = []
-    for smoothing in ("none", "diffusion"):
+    for smoothing in settings:
         finest = min(c for c in cells if smoothing != "none" or c >= none_down_to)
         extra = {"couplingSmoothing": smoothing}
         if smoothing == "diffusion":
@@ -74,7 +75,7 @@ def points(cells: list[float], bandwidth: float, none_down_to: float = 0) -> lis
     return out
 
 
-def summary(rows: list[dict], cells: list[float]) -> list[str]:
+def summary(rows: list[dict], cells: list[float], settings: tuple) -> list[str]:
     """Per setting: successive differences and seed spread, mesh by mesh."""
     key = {"dp": "steady_dp", "H": "bed_height", "CN": "mean_cn", "P0": "p_cn0",
            "agg": "mean_agglomerate"}
@@ -87,7 +88,7 @@ def summary(rows: list[dict], cells: list[float]) -> list[str]:
         return abs(a[key[m]] - b[key[m]]) / max(abs(b[key[m]]), 1e-300)
 
     out = []
-    for smoothing in ("none", "diffusion"):
+    for smoothing in settings:
         out += [f"### smoothing {smoothing}", "",
                 "| cells (d) | " + " | ".join(f"Δ{n} seed 1" for n in names) + " | "
                 + " | ".join(f"Δ{n} seed 2" for n in names) + " | "
@@ -115,20 +116,25 @@ def main() -> int:
                     help="cell sizes in particle diameters, coarse to fine")
     ap.add_argument("--none-down-to", type=float, default=0,
                     help="run the unsmoothed setting only on cells of at least this many d")
+    ap.add_argument("--bed", choices=("smoke", "quick"), default="smoke")
+    ap.add_argument("--settings", nargs="+", choices=("none", "diffusion"),
+                    default=["none", "diffusion"], help="coupling smoothing settings to run")
     args = ap.parse_args()
     cells = sorted(args.cells, reverse=True)
-    pts = points(cells, args.bandwidth, args.none_down_to)
+    settings = tuple(args.settings)
+    BED = args.bed
+    pts = points(BED, cells, args.bandwidth, settings, args.none_down_to)
     scratch = Path(tempfile.mkdtemp(prefix="mesh_convergence_"))
-    cache = Path(tempfile.gettempdir()) / "mesh_convergence_smoke_cache.json"
+    cache = Path(tempfile.gettempdir()) / f"mesh_convergence_{BED}_cache.json"
     # coarse meshes of every setting first, so a cut-short run still compares
     pts.sort(key=lambda p: -float(p.value))
     rows = run_sweep(BED, scratch, pts, progress=lambda s: print(s, flush=True),
-                     cache=cache, build="mesh_convergence")
+                     cache=cache, build=solver_id())
     RESULTS.mkdir(exist_ok=True)
     cols = ["knob", "label", "value", "cpu_s", "wall_s", "steady_dp", "bed_height", "mean_cn",
             "p_cn0", "mean_agglomerate", "note"]
     rows.sort(key=lambda r: (r["knob"], -float(r["value"])))
-    with open(RESULTS / "mesh_convergence_smoke.csv", "w", newline="") as fh:
+    with open(RESULTS / f"mesh_convergence_{BED}.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=cols, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
@@ -148,9 +154,9 @@ def main() -> int:
         md.append(f"| {r['knob']} | {r['label']} | {r['cpu_s']:.1f} | {r['steady_dp']:.4g} | "
                   f"{r['bed_height'] * 1e3:.4g} | {r['mean_cn']:.3f} | {r['p_cn0']:.3f} | "
                   f"{r['mean_agglomerate']:.3f} |")
-    md += ["", "## Successive differences and seed spread", ""] + summary(rows, cells)
-    (RESULTS / "mesh_convergence_smoke.md").write_text("\n".join(md) + "\n")
-    print(f"wrote {RESULTS / 'mesh_convergence_smoke.md'}")
+    md += ["", "## Successive differences and seed spread", ""] + summary(rows, cells, settings)
+    (RESULTS / f"mesh_convergence_{BED}.md").write_text("\n".join(md) + "\n")
+    print(f"wrote {RESULTS / f'mesh_convergence_{BED}.md'}")
     return 0
 
 

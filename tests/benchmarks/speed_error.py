@@ -46,12 +46,16 @@ SOLVER = ROOT / "platforms" / "linux64GccDPInt32Opt" / "bin" / "ultrasonicDPMFoa
 
 
 def solver_id() -> str:
-    """Which solver build and template ran (others change both while a sweep runs)."""
+    """Which solver build (the binary and the project's libraries) and template
+    ran (others change both while a sweep runs)."""
     template = hashlib.sha256()
     for f in sorted((ROOT / "templates" / "fluidizedBed").rglob("*")):
         if f.is_file():
             template.update(f.relative_to(ROOT).as_posix().encode() + f.read_bytes())
-    return (f"sha256 {hashlib.sha256(SOLVER.read_bytes()).hexdigest()[:12]}; "
+    solver = hashlib.sha256(SOLVER.read_bytes())
+    for lib in sorted((SOLVER.parents[1] / "lib").glob("libfbald*.so")):
+        solver.update(lib.read_bytes())
+    return (f"sha256 {solver.hexdigest()[:12]}; "
             f"template sha256 {template.hexdigest()[:12]}")
 
 

@@ -39,7 +39,8 @@ Foam::couplingSmoothing::couplingSmoothing
 )
 :
     mesh_(mesh),
-    coeffs_(dict.subOrEmptyDict(dict.getOrDefault<word>("smoothing", "none") + "Coeffs"))
+    coeffs_(dict.subOrEmptyDict(dict.getOrDefault<word>("smoothing", "none") + "Coeffs")),
+    smoothGasVelocity_(dict.getOrDefault<bool>("smoothGasVelocity", true))
 {}
 
 

@@ -39,6 +39,9 @@ Usage
     \verbatim
     smoothing   diffusion;      // none | diffusion
 
+    // The parcels see the gas velocity through the same kernel (default)
+    smoothGasVelocity   yes;
+
     diffusionCoeffs
     {
         bandwidth   120e-6;     // kernel standard deviation [m]
@@ -78,6 +81,9 @@ protected:
 
         //- The model's coefficients (<type>Coeffs)
         const dictionary coeffs_;
+
+        //- Whether the parcels see the gas velocity through the smoothing
+        const bool smoothGasVelocity_;
 
 
 public:
@@ -131,6 +137,12 @@ public:
 
         //- False where the fields are left as they are
         virtual bool active() const = 0;
+
+        //- True where the parcels see the gas velocity smoothed
+        bool smoothsGasVelocity() const
+        {
+            return active() && smoothGasVelocity_;
+        }
 
         //- Smooth a cell density field in place
         virtual void smoothen(scalarField& density) const = 0;
