@@ -27,7 +27,7 @@ LIBRARY = ROOT / "templates" / "library.toml"
 CASES = ROOT / "cases"
 MANIFEST = ".fbald-casegen"
 SCENE = "scene.txt"
-FIDELITIES = ("smoke", "quick", "paper")
+FIDELITIES = ("smoke", "quick", "study", "paper")
 NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 GENERATOR_KEYS = {"template": str, "default_fidelity": str, "stepsPerPeriod": int,
                   "simulationType": str, "gasModel": str, "sharedFluidization": str}

@@ -131,14 +131,18 @@ def cmd_mesh(args) -> int:
 
 
 def cmd_report(args) -> int:
+    from . import results
     from .post.readers import ReadError
     from .report import write_report
 
-    folders = [Path(c) for c in args.case] or sorted(
-        c for c in (Path(args.cases_root)).iterdir() if (c / "system" / "controlDict").is_file())
-    bad = [str(c) for c in folders if not (c / "system" / "controlDict").is_file()]
+    if args.case:
+        folders = [Path(c) for c in args.case]
+    else:
+        folders = results.sources(args.cases_root, args.results, args.fidelity)
+    bad = [str(c) for c in folders
+           if not ((c / "system" / "controlDict").is_file() or results.is_saved(c))]
     if bad:
-        print(f"fbald report: not a case: {', '.join(bad)}", file=sys.stderr)
+        print(f"fbald report: not a case or saved results: {', '.join(bad)}", file=sys.stderr)
         return 2
     try:
         md = write_report(folders, args.o)
@@ -146,6 +150,20 @@ def cmd_report(args) -> int:
         print(f"fbald report: {err}", file=sys.stderr)
         return 1
     print(f"fbald report: {md} and {md.with_suffix('.html')}")
+    return 0
+
+
+def cmd_results(args) -> int:
+    from . import results
+
+    cases = [Path(c) for c in args.case] or sorted(
+        c.parent.parent for c in Path(args.cases_root).glob("*/system/controlDict"))
+    try:
+        out = results.save(cases, args.fidelity, args.to)
+    except results.ResultsError as err:
+        print(f"fbald results: {err}", file=sys.stderr)
+        return 2
+    print(f"fbald results: saved in {out} (report: {out / 'report.md'})")
     return 0
 
 
@@ -157,9 +175,10 @@ def main(argv=None) -> int:
     p.add_argument("case", nargs="?", default=".", help="case folder (default: .)")
     p.set_defaults(func=cmd_packing)
 
-    from .casegen import CASES, LIBRARY
+    from .casegen import CASES, FIDELITIES, LIBRARY
+    from .results import RESULTS
     p = sub.add_parser("casegen", help="write the case library cases/<name>/ from templates/")
-    p.add_argument("--fidelity", choices=("smoke", "quick", "paper"),
+    p.add_argument("--fidelity", choices=FIDELITIES,
                    help="fidelity level (default: the library's, quick)")
     p.add_argument("--force", action="store_true",
                    help="replace case folders that hold results or edits")
@@ -208,8 +227,24 @@ def main(argv=None) -> int:
     p = sub.add_parser("report", help="figures and the comparison with the paper, all cases side by side")
     p.add_argument("case", nargs="*", help="case folders (default: every case in cases/)")
     p.add_argument("-o", default="report", help="output folder (default: %(default)s)")
+    p.add_argument("--fidelity", choices=FIDELITIES,
+                   help="with no CASES: which saved results (results/F/) stand in for the "
+                        "cases without results of their own (default: the cases' fidelity "
+                        "when they ran, else the most faithful saved)")
+    p.add_argument("--results", default=str(RESULTS), help=argparse.SUPPRESS)
     p.add_argument("--cases-root", default=str(CASES), help=argparse.SUPPRESS)
     p.set_defaults(func=cmd_report)
+
+    p = sub.add_parser("results", help="keep a finished library's compact results")
+    rsub = p.add_subparsers(dest="action", required=True)
+    p = rsub.add_parser("save", help="save the cases' monitors, statistics and report into "
+                                     "results/<fidelity>/ (no field dumps)")
+    p.add_argument("case", nargs="*", help="case folders (default: every case in cases/)")
+    p.add_argument("--fidelity", choices=FIDELITIES,
+                   help="the fidelity the cases were generated at (checked)")
+    p.add_argument("--to", default=str(RESULTS), help="results folder (default: %(default)s)")
+    p.add_argument("--cases-root", default=str(CASES), help=argparse.SUPPRESS)
+    p.set_defaults(func=cmd_results)
 
     args = parser.parse_args(argv)
     return args.func(args)

@@ -13,24 +13,11 @@ import math
 import time
 from pathlib import Path
 
-from . import scene, tables
-from .post import figures, tradeoff
+from . import results, scene, tables
+from .post import claims, figures, tradeoff
 from .parameters import read_parameters
 from .post.case import CaseAnalysis, analyse
 from .post.readers import ReadError
-
-#: The paper's published values (section 3), the case each belongs to and
-#: the key of our value in CaseAnalysis.values
-PAPER = [
-    ("steady pressure drop (Pa)", "~3.8", "base", "steady_dp"),
-    ("pressure fluctuation amplitude at f (Pa)", "~3", "f20kHz_A20um", "dp_amp_f"),
-    ("mean coordination number, no vibration", "~3", "base", "mean_cn"),
-    ("P(CN = 0), no vibration", "0.015", "base", "p_cn0"),
-    ("P(CN = 0), 20 kHz / 20 µm", "0.075", "f20kHz_A20um", "p_cn0"),
-    ("max TKE along x, 20 kHz / 30 µm (m²/s²)", "~200", "f20kHz_A30um", "max_k_x"),
-    ("mean particle speed, 20 kHz / 30 µm (m/s)", "0.05", "f20kHz_A30um", "mean_speed"),
-    ("max particle speed along x, 20 kHz / 30 µm (m/s)", "0.17", "f20kHz_A30um", "max_speed_x"),
-]
 
 PAPER_PARTICLES = 43000
 PAPER_TIME = 0.7
@@ -84,23 +71,45 @@ def why_different(a: CaseAnalysis | None, key: str) -> str:
     return "; ".join(reasons)
 
 
-def comparison(cases: list[CaseAnalysis]) -> list[list[str]]:
+def claims_table(cases: list[CaseAnalysis]) -> list[list[str]]:
+    """The paper's claims (fbald/data/paper.toml) judged on the cases
+    (fbald.post.claims): ours, its uncertainty, the verdict and why."""
     by_name = {a.name: a for a in cases}
+    groups = claims.seed_groups(cases)
     rows = []
-    for what, paper, name, key in PAPER:
-        a = by_name.get(name)
-        ours = a.values.get(key) if a is not None else None
-        if key == "max_k_x" and a is not None and ours is None and "max_phase_energy" in a.values:
-            ours_text = f"- (phase-resolved energy: {_fmt(a.values['max_phase_energy'])})"
-        else:
-            ours_text = _fmt(ours)
-        rows.append([what, paper, ours_text, name, why_different(a, key)])
+    for j in claims.judge(cases):
+        c, o = j.claim, j.ours
+        a = by_name.get(c["case"])
+        why = [j.why]
+        if j.verdict == claims.CANNOT and j.why == claims.NOT_STEADY:
+            why = []
+            for name in (c["case"], c.get("against")):
+                for m in groups.get(name, []):
+                    if m.window is not None and not m.window.steady:
+                        why.append(f"{m.name}: window {m.window.reason()}")
+        if j.verdict == claims.DISAGREES and a is not None:
+            why.append(why_different(a, c["quantity"]))
+        ours = "-" if o is None else _fmt(o.value)
+        sigma = "-" if o is None or not math.isfinite(o.sigma) else f"{o.sigma:.2g} ({o.basis})"
+        rows.append([c["claim"], c["figure"], claims.paper_text(c), ours, sigma, j.verdict,
+                     "; ".join(w for w in why if w)])
     return rows
 
 
+CLAIMS_TEXT = ("Ours is the case's value over its statistics window, the mean over its packing "
+               "seeds where it has several; sigma from the seeds' spread (2 seeds or more, "
+               "at least the windows' own error), else from the window's batch means. "
+               "Verdict: cannot tell when a window is not steady; agrees when ours is within "
+               "2 sigma of the paper (sigma with the paper's reading uncertainty), a direction "
+               "when ours has the paper's sign beyond 2 sigma; cannot tell when sigma exceeds "
+               "the effect; else disagrees (doc/statistics.md).")
+CLAIMS_HEAD = ["the paper's claim", "Fig.", "paper", "ours", "sigma (from)", "verdict", "why"]
+
+
 def _since(v: dict, key: str) -> str:
-    """When a monitor became steady before the wall started: a time, 'not
-    steady' when the check never passed, '-' when there is no monitor."""
+    """When a quantity became steady in the case's span (from the wall's
+    start for a vibrating case): a time, 'not steady' when the check never
+    passed, '-' when there is no series."""
     if key not in v:
         return "-"
     return "not steady" if v[key] is None else _fmt(v[key])
@@ -114,6 +123,8 @@ def case_table(cases: list[CaseAnalysis]) -> list[list[str]]:
                      str(p.get("gasModel", "incompressible")),
                      str(p.get("simulationType", "?")), _fmt(a.time), str(v.get("particles", "-")),
                      _since(v, "dp_steady_since"), _since(v, "bed_steady_since"),
+                     _since(v, "cn_steady_since"),
+                     "-" if a.window is None else _since(v, "window_start"),
                      _fmt(v.get("steady_dp")), _fmt(v.get("dp_amp_f")), _fmt(v.get("mean_cn")),
                      _fmt(v.get("p_cn0")), str(v.get("agglomerates", "-")), str(v.get("largest", "-")),
                      _fmt(v.get("mean_speed")), _fmt(v.get("max_speed_x")),
@@ -122,10 +133,10 @@ def case_table(cases: list[CaseAnalysis]) -> list[list[str]]:
 
 
 CASE_HEAD = ["case", "f (kHz)", "A (µm)", "gas", "gas flow", "analysis t (s)", "particles",
-             "Δp steady from (s)", "bed height steady from (s)", "steady Δp (Pa)", "Δp amplitude at f (Pa)", "mean CN", "P(CN=0)", "agglomerates",
+             "Δp steady from (s)", "bed height steady from (s)", "mean CN steady from (s)",
+             "statistics window from (s)", "steady Δp (Pa)", "Δp amplitude at f (Pa)", "mean CN", "P(CN=0)", "agglomerates",
              "largest (particles)", "mean speed (m/s)", "max speed along x (m/s)",
              "max phase-resolved energy (m²/s²)", "max k along x (m²/s²)"]
-COMPARE_HEAD = ["quantity", "paper", "ours", "case", "why ours may differ"]
 
 
 def _err(r: dict, key: str) -> str:
@@ -173,13 +184,18 @@ def blocks(cases: list[CaseAnalysis], figs: list[tuple[str, str]], seconds: floa
            extra: list | None = None) -> list:
     out = [("h1", "fbald report: ultrasonic-vibration-assisted fluidized bed"),
            ("p", f"{len(cases)} cases: " + ", ".join(a.name for a in cases) + ". "
-            "Statistics at each case's latest written time; profiles along x over the vibrating "
-            "section's height; contacts from the solver's collision records "
-            "(pairHertzMindlinJKR keeps one while a pair carries force: from EDEM's "
-            "attraction gap delta_c with the edem convention). "
-            f"Post-processing took {seconds:.1f} s."),
-           ("h2", "Our values next to the paper's"),
-           ("table", COMPARE_HEAD, comparison(cases)),
+            "Each case's statistics are taken over its window: from the time at which its "
+            "pressure drop, bed height and mean coordination number are all steady (the "
+            "stationarity check over the run of a still case, from the wall's start for a "
+            "vibrating one), averaged over the window's monitor samples and written times; "
+            "where one is not steady, at the latest written time and marked 'not steady' "
+            "(doc/statistics.md). Profiles along x over the vibrating section's height; "
+            "contacts from the solver's collision records (pairHertzMindlinJKR keeps one "
+            "while a pair carries force: from EDEM's attraction gap delta_c with the edem "
+            f"convention). Post-processing took {seconds:.1f} s."),
+           ("h2", "The paper's claims"),
+           ("p", CLAIMS_TEXT),
+           ("table", CLAIMS_HEAD, claims_table(cases)),
            ("h2", "Cases"),
            ("table", CASE_HEAD, case_table(cases))]
     notes = [f"{a.name}: {n}" for a in cases for n in a.notes]
@@ -235,7 +251,9 @@ def html_page(bl) -> str:
 
 
 def write_report(case_dirs, out, progress=print) -> Path:
-    """Analyse the cases, write the figures, report.md and report.html into out."""
+    """Analyse the cases, write the figures, report.md, report.html and
+    claims.md (the claims table alone) into out. A folder of saved results
+    (fbald.results) is read as saved, not analysed again."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
@@ -243,7 +261,7 @@ def write_report(case_dirs, out, progress=print) -> Path:
     for c in case_dirs:
         progress(f"fbald report: analysing {c}")
         try:
-            cases.append(analyse(c))
+            cases.append(results.load(c) if results.is_saved(c) else analyse(c))
         except ReadError as err:
             # one unreadable case does not hide the others
             a = CaseAnalysis(Path(c).name, read_parameters(c))
@@ -253,5 +271,6 @@ def write_report(case_dirs, out, progress=print) -> Path:
     figs = figures.write_all(cases, out)
     bl = blocks(cases, figs, time.perf_counter() - t0, speed_error_blocks(out))
     (out / "report.md").write_text(markdown(bl))
+    (out / "claims.md").write_text(markdown([("table", CLAIMS_HEAD, claims_table(cases))]))
     (out / "report.html").write_text(html_page(bl))
     return out / "report.md"

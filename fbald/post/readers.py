@@ -20,6 +20,7 @@ Cartesian ``positions`` file.
 """
 from __future__ import annotations
 
+import gzip
 import io
 import re
 from dataclasses import dataclass
@@ -304,11 +305,26 @@ def read_cell_field(case: Path | str, time: str, name: str, ncells: int) -> np.n
 # --------------------------------------------------------------- monitors
 
 def _latest_start(case: Path, name: str, file: str) -> list[Path]:
+    """The monitor's file under each of its start times, in time order; a
+    saved copy (fbald.results) holds it gzipped as file.gz."""
     folder = Path(case) / "postProcessing" / name
     if not folder.is_dir():
         return []
-    return sorted((p / file for p in folder.iterdir() if (p / file).is_file()),
-                  key=lambda p: float(p.parent.name))
+    found = []
+    for p in folder.iterdir():
+        for path in (p / file, p / f"{file}.gz"):
+            if path.is_file():
+                found.append(path)
+                break
+    return sorted(found, key=lambda p: float(p.parent.name))
+
+
+def read_text(path: Path) -> str:
+    """A text file, gunzipped if its name ends in .gz."""
+    path = Path(path)
+    if path.suffix == ".gz":
+        return gzip.decompress(path.read_bytes()).decode()
+    return path.read_text()
 
 
 def dat_table(text: str) -> np.ndarray:
@@ -330,7 +346,7 @@ def read_dat(case: Path | str, name: str, file: str) -> pd.DataFrame | None:
     frames = []
     for path in _latest_start(Path(case), name, file):
         try:
-            arr = dat_table(path.read_text())
+            arr = dat_table(read_text(path))
         except pd.errors.EmptyDataError:
             continue
         if len(arr):
@@ -353,5 +369,5 @@ def probe_locations(case: Path | str, name: str, file: str) -> np.ndarray | None
     if not paths:
         return None
     locs = re.findall(rf"^# Probe \d+ \(({_NUMBER}) ({_NUMBER}) ({_NUMBER})\)",
-                      paths[-1].read_text(), re.M)
+                      read_text(paths[-1]), re.M)
     return np.array(locs, dtype=float).reshape(-1, 3)

@@ -67,20 +67,20 @@ def check(t, y, batches: int = BATCHES) -> Verdict:
     n = len(y)
     head, tail = y[: max(n // 10, 5)], y[n // 2:]
     shift = float(head.mean() - tail.mean())
-    se = math.hypot(_mean_error(head), _mean_error(tail))
+    se = math.hypot(mean_error(head), mean_error(tail))
     z = shift / se if se > 0 else (0.0 if shift == 0 else math.inf)
     steady = abs(trend) <= T_CRIT * error and abs(z) <= T_CRIT
-    return Verdict(steady, trend, error, shift, z, float(y.mean()), _standard_error(yb))
+    return Verdict(steady, trend, error, shift, z, float(y.mean()), standard_error(yb))
 
 
-def _standard_error(means: np.ndarray) -> float:
+def standard_error(means: np.ndarray) -> float:
     """Standard error of the mean of a signal from its batch means."""
     return float(means.std(ddof=1) / math.sqrt(len(means)))
 
 
-def _mean_error(y: np.ndarray, batches: int = 5) -> float:
+def mean_error(y: np.ndarray, batches: int = 5) -> float:
     """Batch-means standard error of the mean of y."""
-    return _standard_error(np.array([b.mean() for b in np.array_split(y, batches)]))
+    return standard_error(np.array([b.mean() for b in np.array_split(y, batches)]))
 
 
 def steady_since(t, y, min_fraction: float = 0.25, starts: int = 20,
