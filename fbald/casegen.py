@@ -67,18 +67,46 @@ def load_library(path: Path | str = LIBRARY) -> dict:
     if gen.get("default_fidelity", "quick") not in FIDELITIES:
         raise CaseGenError(f"generator.default_fidelity = {gen['default_fidelity']!r}: "
                            f"must be one of {', '.join(FIDELITIES)}")
-    for name in lib.get("fidelity", {}):
-        if name not in FIDELITIES:
-            raise CaseGenError(f"fidelity {name!r}: unknown (allowed: {', '.join(FIDELITIES)})")
     cases = lib.get("cases", {})
     if not cases:
         raise CaseGenError(f"library {path}: no cases")
     for name, over in cases.items():
-        if not NAME.match(name):
-            raise CaseGenError(f"case name {name!r}: must be a letter then letters, digits, _")
-        if not isinstance(over, dict):
-            raise CaseGenError(f"cases.{name} = {over!r}: must be a table of parameters")
+        check_case_entry(f"cases.{name}", name, over)
+    for name, fid in lib.get("fidelity", {}).items():
+        if name not in FIDELITIES:
+            raise CaseGenError(f"fidelity {name!r}: unknown (allowed: {', '.join(FIDELITIES)})")
+        extra = fid.get("cases", {})
+        if not isinstance(extra, dict):
+            raise CaseGenError(f"fidelity.{name}.cases = {extra!r}: must be a table of cases")
+        for case, over in extra.items():
+            where = f"fidelity.{name}.cases.{case}"
+            check_case_entry(where, case, over)
+            if case in cases:
+                raise CaseGenError(f"{where}: a case of the library already has that name")
+            like = over.get("like")
+            if like not in cases:
+                raise CaseGenError(f"{where}.like = {like!r}: must name a case of the library "
+                                   f"(has: {', '.join(cases)})")
     return lib
+
+
+def check_case_entry(where: str, name: str, over) -> None:
+    if not NAME.match(name):
+        raise CaseGenError(f"case name {name!r}: must be a letter then letters, digits, _")
+    if not isinstance(over, dict):
+        raise CaseGenError(f"{where} = {over!r}: must be a table of parameters")
+
+
+def library_cases(lib: dict, fidelity: str) -> dict[str, dict]:
+    """{name: its parameter overrides} of the library at one fidelity: the
+    library's cases, then those the fidelity adds (fidelity.F.cases.NAME, a
+    copy of the case it names with ``like`` and its own parameters on top:
+    another packing seed, for one)."""
+    out = dict(lib["cases"])
+    for name, over in lib.get("fidelity", {}).get(fidelity, {}).get("cases", {}).items():
+        own = {k: v for k, v in over.items() if k != "like"}
+        out[name] = {**lib["cases"][over["like"]], **own}
+    return out
 
 
 def template_dir(lib: dict, library_path: Path) -> Path:
@@ -98,11 +126,12 @@ def case_parameters(lib: dict, library_path: Path, name: str, fidelity: str) -> 
         raise CaseGenError(f"--fidelity {fidelity!r}: not in the library "
                            f"(has: {', '.join(lib.get('fidelity', {}))})")
     p = dict(base)
-    fid = dict(fid)
+    fid = {k: v for k, v in fid.items() if k != "cases"}
+    own = library_cases(lib, fidelity)[name]
     periods = fid.pop("vibrationPeriods", None)
     if periods is not None and "endTime" in fid:
         raise CaseGenError(f"fidelity.{fidelity}: give endTime or vibrationPeriods, not both")
-    for source, over in ((f"fidelity.{fidelity}", fid), (f"cases.{name}", lib["cases"][name])):
+    for source, over in ((f"fidelity.{fidelity}", fid), (f"cases.{name}", own)):
         for key, value in over.items():
             if key not in checks.SPECS:
                 raise CaseGenError(f"{source}.{key} = {value!r}: not a parameter "
@@ -125,7 +154,7 @@ def case_parameters(lib: dict, library_path: Path, name: str, fidelity: str) -> 
     # the choices the generator makes unless the library sets them, from
     # the scene of a checked parameter set
     picks = [key for key in ("simulationType", "gasModel")
-             if key not in lib["cases"][name] and key not in fid]
+             if key not in own and key not in fid]
     if picks:
         if "simulationType" in picks:
             p["simulationType"] = "laminar"   # for scene to evaluate the rest
@@ -197,7 +226,9 @@ def changes(folder: Path) -> list[str]:
 
 def shared_starts(lib: dict, library: Path, fidelity: str, plans: list) -> dict[str, str]:
     """{vibrating case: the case whose state it starts from} when the library
-    shares one fluidization (generator.sharedFluidization); checked here."""
+    shares one fluidization (generator.sharedFluidization); checked here.
+    A vibrating case that differs from that case in more than the wall (its
+    packing seed, say) takes the still case of the library it matches."""
     base_name = lib.get("generator", {}).get("sharedFluidization")
     if not base_name:
         return {}
@@ -208,14 +239,21 @@ def shared_starts(lib: dict, library: Path, fidelity: str, plans: list) -> dict[
     if float(base["amplitude"]) > 0:
         raise CaseGenError(f"generator.sharedFluidization = {base_name!r}: its wall vibrates "
                            "(the shared state is a bed at rest)")
+    still = {base_name: base}
+    for name in library_cases(lib, fidelity):
+        if name != base_name:
+            q = case_parameters(lib, library, name, fidelity)
+            if float(q["amplitude"]) == 0:
+                still[name] = q
     out = {}
     for name, p, _ in plans:
-        if name != base_name and float(p["amplitude"]) > 0:
+        if name not in still and float(p["amplitude"]) > 0:
+            match = next((s for s, q in still.items() if not shared.mismatch(q, p)), base_name)
             try:
-                shared.check_pair(base_name, base, name, p)
+                shared.check_pair(match, still[match], name, p)
             except shared.SharedStateError as err:
                 raise CaseGenError(str(err)) from None
-            out[name] = base_name
+            out[name] = match
     return out
 
 
@@ -225,7 +263,10 @@ def generate(fidelity: str | None = None, only: list[str] | None = None, force: 
     library = Path(library)
     lib = load_library(library)
     fidelity = fidelity or lib.get("generator", {}).get("default_fidelity", "quick")
-    names = list(lib["cases"])
+    if fidelity not in lib.get("fidelity", {}):
+        raise CaseGenError(f"--fidelity {fidelity!r}: not in the library "
+                           f"(has: {', '.join(lib.get('fidelity', {}))})")
+    names = list(library_cases(lib, fidelity))
     for n in only or []:
         if n not in names:
             raise CaseGenError(f"--only {n!r}: not a case of the library (has: {', '.join(names)})")
