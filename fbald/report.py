@@ -99,10 +99,10 @@ def claims_table(cases: list[CaseAnalysis]) -> list[list[str]]:
 CLAIMS_TEXT = ("Ours is the case's value over its statistics window, the mean over its packing "
                "seeds where it has several; sigma from the seeds' spread (2 seeds or more, "
                "at least the windows' own error), else from the window's batch means. "
-               "Verdict: cannot tell when a window is not steady; agrees when ours is within "
-               "2 sigma of the paper (sigma with the paper's reading uncertainty), a direction "
-               "when ours has the paper's sign beyond 2 sigma; cannot tell when sigma exceeds "
-               "the effect; else disagrees (doc/statistics.md).")
+               "Verdict: cannot tell when a window is not steady or sigma exceeds the effect "
+               "(for a direction, half of ours); agrees when ours is within 2 sigma of the "
+               "paper (sigma with the paper's reading uncertainty), a direction when ours has "
+               "the paper's sign beyond 2 sigma; else disagrees (doc/statistics.md).")
 CLAIMS_HEAD = ["the paper's claim", "Fig.", "paper", "ours", "sigma (from)", "verdict", "why"]
 
 

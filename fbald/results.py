@@ -169,7 +169,9 @@ def load(folder: Path | str):
         a.cn_time = a.series[["time", "mean_cn", "particles"]]
     monitor_series(folder, p, a)
     if a.window is not None:
+        # the spectrum, from the saved pressure drop; the numbers stay the saved ones
         monitor_values(p, a)
+        a.values, a.errors = meta["values"], meta["errors"]
     return a
 
 

@@ -71,10 +71,10 @@ def test_too_short_a_signal_is_refused():
 
 
 def test_case_judges_the_span_before_the_wall():
-    """fbald.post.case takes the span before the wall starts: a signal that
-    relaxes and is steady before t0 but oscillates with a growing amplitude
-    afterwards is steady from within that span; with a still wall the whole
-    run counts, and the growth makes it unsteady."""
+    """The fluidization a vibrating case starts from is judged on the span
+    before the wall starts: a signal that relaxes and is steady before t0
+    but grows afterwards is steady from within that span; with a still wall
+    the whole run counts, and the growth makes it unsteady."""
     from fbald.post.case import steady_before_wall
     t = np.linspace(0, 2 * T, 2 * N)
     y = 20 * np.exp(-t / 0.05) + noise(3, 2 * N) + np.where(t > T, 50 * (t - T), 0.0)

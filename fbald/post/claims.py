@@ -9,10 +9,10 @@ larger of the seeds' standard error and that of the windows; a case of one
 seed takes its window's batch-means standard error (fbald.post.window).
 
 Verdict (doc/statistics.md): "cannot tell" when a case's window is not
-steady; "agrees" when ours is within 2 sigma of the paper (sigma: ours and
-the paper's reading uncertainty combined), for a direction claim when ours
-has the paper's sign beyond 2 sigma; "cannot tell" when our sigma is larger
-than the effect (the paper's value; for a direction, half of ours); else
+steady, or when our sigma is larger than the effect (the paper's value; for
+a direction claim, half of ours); "agrees" when ours is within 2 sigma of
+the paper (sigma: ours and the paper's reading uncertainty combined), for a
+direction claim when ours has the paper's sign beyond 2 sigma; else
 "disagrees".
 """
 from __future__ import annotations
@@ -179,13 +179,12 @@ def verdict(claim: dict, ours: Estimate) -> tuple[str, str]:
             return DISAGREES, "the opposite sign beyond 2 sigma"
         return CANNOT, "sigma larger than half the effect"
     lo, hi = (claim["value"], claim["value"]) if kind == "value" else (claim["lo"], claim["hi"])
+    if ours.sigma > max(abs(lo), abs(hi)):
+        return CANNOT, "sigma larger than the effect"
     combined = math.hypot(ours.sigma, claim.get("reading", 0.0))
     off = max(lo - ours.value, ours.value - hi, 0.0)
     if off <= 2 * combined:
         return AGREES, f"within 2 sigma ({2 * combined:.2g}) of the paper"
-    effect = max(abs(lo), abs(hi))
-    if ours.sigma > effect:
-        return CANNOT, "sigma larger than the effect"
     return DISAGREES, f"{off / combined:.1f} sigma from the paper"
 
 

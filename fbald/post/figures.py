@@ -190,8 +190,24 @@ def _profile(cases, column, ylabel, title):
 
 
 def solid_fraction_profile(cases):
-    return _profile(cases, "solid_gas", "solid volume fraction (-)",
-                    "solid fraction along x, mean over z ≤ vibrating height")
+    """The particles' volume per slab over the window (the gas's 1 - alpha
+    at the latest time where a case has no particle profile)."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for a in cases:
+        if a.profiles is None:
+            continue
+        col = next((c for c in ("solid_particles", "solid_gas") if c in a.profiles), None)
+        if col is not None:
+            ax.plot(a.profiles["x"], a.profiles[col], "o-", ms=3, label=_label(a))
+    if not ax.get_legend_handles_labels()[0]:
+        _empty(ax, "solid fraction")
+    else:
+        ax.legend(fontsize=7)
+    ax.set_xlabel("x, distance from the vibrating wall (m)")
+    ax.set_ylabel("solid volume fraction (-)")
+    ax.set_title("solid fraction along x, mean over z ≤ vibrating height")
+    fig.tight_layout()
+    return fig
 
 
 def cn_along_x(cases):
@@ -203,7 +219,9 @@ def cn_time(cases):
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for a in cases:
         if a.cn_time is not None:
-            ax.plot(a.cn_time["time"], a.cn_time["mean_cn"], "o-", ms=3, label=_label(a))
+            line, = ax.plot(a.cn_time["time"], a.cn_time["mean_cn"], "o-", ms=3, label=_label(a))
+            if a.window is not None and a.window.steady:
+                ax.axvline(a.window.start, color=line.get_color(), ls="--", lw=0.7)
             if float(a.params.get("amplitude", 0)) > 0:
                 ax.axvline(float(a.params["vibrationStart"]), color="0.8", ls=":")
     if ax.get_legend_handles_labels()[0]:
@@ -212,7 +230,7 @@ def cn_time(cases):
         _empty(ax, "particles")
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("mean coordination number (-)")
-    ax.set_title("mean coordination number (dotted: vibration start)")
+    ax.set_title("mean coordination number (dotted: vibration start; dashed: window start)")
     fig.tight_layout()
     return fig
 
@@ -229,7 +247,7 @@ def distributions(cases):
             a2.loglog(a.size_dist["size"], a.size_dist["probability"], "o-", ms=3, label=a.name)
     a1.set_xlabel("coordination number (-)")
     a1.set_ylabel("probability (of a particle)")
-    a1.set_title(f"coordination number at the analysis time")
+    a1.set_title("coordination number (pooled over the window)")
     a2.set_xlabel("agglomerate size (primary particles)")
     a2.set_ylabel("probability (of an agglomerate)")
     a2.set_title("agglomerate size (connected components of the contact graph)")
@@ -262,21 +280,51 @@ def bed_and_elutriation(cases):
     return fig
 
 
-#: file name, caption, function
+#: file name, caption, function, the paper's figure (its marks: fbald/data/paper.toml)
 FIGURES = [
-    ("fig4a_pressure_drop.png", "Fig. 4a: pressure drop against time and its spectrum", pressure_drop),
+    ("fig4a_pressure_drop.png", "Fig. 4a: pressure drop against time and its spectrum",
+     pressure_drop, "4a"),
     ("fig5_gas_energy.png", "Fig. 5: gas turbulent kinetic energy along x (k-ε cases) and the "
-     "phase-resolved energy of the gas velocity fluctuation along x (every case)", gas_energy),
-    ("fig6_gas_velocity.png", "Fig. 6: gas velocity vectors", gas_velocity),
-    ("fig7_particle_velocity.png", "Fig. 7: particle velocity, mean and along x", particle_velocity),
-    ("fig8a_solid_fraction.png", "Fig. 8a: solid volume fraction", solid_fraction_contours),
-    ("fig8b_solid_fraction_x.png", "Fig. 8b,c: solid volume fraction along x", solid_fraction_profile),
-    ("fig9_cn_time.png", "Fig. 9: mean coordination number against time", cn_time),
-    ("fig10_distributions.png", "Fig. 10: distributions of coordination number and agglomerate size",
-     distributions),
-    ("fig11_cn_x.png", "Fig. 11: mean coordination number along x", cn_along_x),
-    ("bed_elutriation.png", "Bed height and elutriated mass against time", bed_and_elutriation),
+     "phase-resolved energy of the gas velocity fluctuation along x (every case)", gas_energy, "5"),
+    ("fig6_gas_velocity.png", "Fig. 6: gas velocity vectors", gas_velocity, "6"),
+    ("fig7_particle_velocity.png", "Fig. 7: particle velocity, mean and along x (window means)",
+     particle_velocity, "7"),
+    ("fig8a_solid_fraction.png", "Fig. 8a: solid volume fraction", solid_fraction_contours, "8a"),
+    ("fig8b_solid_fraction_x.png", "Fig. 8b,c: solid volume fraction along x (window mean)",
+     solid_fraction_profile, "8b"),
+    ("fig9_cn_time.png", "Fig. 9: mean coordination number against time", cn_time, "9"),
+    ("fig10_distributions.png", "Fig. 10: distributions of coordination number and agglomerate "
+     "size (pooled over the window)", distributions, "10"),
+    ("fig11_cn_x.png", "Fig. 11: mean coordination number along x (window mean)", cn_along_x, "11"),
+    ("bed_elutriation.png", "Bed height and elutriated mass against time", bed_and_elutriation,
+     None),
 ]
+
+
+def paper_marks(fig, figure: str | None, cases, marks: list[dict]) -> None:
+    """Draw the paper's values of one figure (black, dashed or starred)."""
+    names = {a.name for a in cases}
+    for m in marks:
+        if m["figure"] != figure or m["panel"] >= len(fig.axes):
+            continue
+        if "case" in m and m["case"] not in names:
+            continue
+        ax = fig.axes[m["panel"]]
+        y = m["y"]
+        if isinstance(y, list):
+            ax.axhspan(y[0], y[1], color="k", alpha=0.08, label=m["label"])
+        elif "case" not in m:
+            ax.axhline(y, color="k", ls="--", lw=0.9, label=m["label"])
+        else:
+            x = m.get("x")
+            if x is None:
+                # a bar of that case (its tick label)
+                ticks = [t.get_text() for t in ax.get_xticklabels()]
+                if m["case"] not in ticks:
+                    continue
+                x = ticks.index(m["case"])
+            ax.plot([x], [y], "k*", ms=10, label=m["label"])
+        ax.legend(fontsize=7)
 
 
 def _sci(fig):
@@ -294,9 +342,13 @@ def write_all(cases, folder) -> list[tuple[str, str]]:
     from pathlib import Path
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
+    from .claims import load
+
+    marks = load().get("mark", [])
     out = []
-    for name, caption, make in FIGURES:
+    for name, caption, make, figure in FIGURES:
         fig = make(cases)
+        paper_marks(fig, figure, cases, marks)
         _sci(fig)
         fig.savefig(folder / name, dpi=110)
         plt.close(fig)
