@@ -8,7 +8,7 @@ import subprocess
 
 import pytest
 
-from fbald import casegen
+from fbald import casegen, shared
 from fbald.casegen import CaseGenError, generate, load_library
 from fbald.foam import ROOT
 from fbald.parameters import read_parameters
@@ -38,11 +38,11 @@ def test_committed_cases_are_regenerated_byte_for_byte(tmp_path):
         assert (tmp_path / name / "Allrun").stat().st_mode & 0o111
 
 
-@pytest.mark.parametrize("fidelity", ["smoke", "quick", "paper"])
+@pytest.mark.parametrize("fidelity", ["smoke", "quick", "study", "paper"])
 def test_rules(tmp_path, fidelity):
     generate(fidelity, cases_dir=tmp_path)
     lib = casegen.load_library()
-    start = {"smoke": 1e-4, "quick": 1e-3, "paper": 0.5}[fidelity]
+    start = {"smoke": 1e-4, "quick": 1e-3, "study": 0.04, "paper": 0.5}[fidelity]
     for name in NAMES:
         p = read_parameters(tmp_path / name)
         f = {"base": 20e3}.get(name) or float(name[1:3]) * 1e3
@@ -56,11 +56,46 @@ def test_rules(tmp_path, fidelity):
         assert p["gasModel"] == ("incompressible" if a == 0 else "barotropic")
         assert p["vibrationStart"] == pytest.approx(start)
         periods = lib["fidelity"][fidelity].get("vibrationPeriods")
-        end = 0.7 if periods is None else start + periods / f
+        end = {"study": 0.07}.get(fidelity, 0.7) if periods is None else start + periods / f
         assert p["endTime"] == pytest.approx(end, rel=1e-9)
     if fidelity == "paper":
         p = read_parameters(tmp_path / "f20kHz_A20um")
         assert (p["nParticles"], p["deltaT"]) == (43000, pytest.approx(5e-6))
+    extra = {"study": ["base_seed2", "f20kHz_A20um_seed2"]}.get(fidelity, [])
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(NAMES + extra)
+
+
+def test_study_seeds_share_their_own_fluidization(tmp_path):
+    """The study's seed-2 cases are base and f20kHz_A20um with packing seed
+    2 and nothing else changed; the seed-2 vibrating case starts from
+    base_seed2's state, the seed-1 cases from base's; the study keeps the
+    paper's gas pressure, cross-section, mesh and vibrating section."""
+    generate("study", cases_dir=tmp_path)
+    for name in ("base", "f20kHz_A20um"):
+        one, two = read_parameters(tmp_path / name), read_parameters(tmp_path / f"{name}_seed2")
+        assert (one["packingSeed"], two["packingSeed"]) == (1, 2)
+        assert {k for k in one if one[k] != two[k]} == {"packingSeed"}
+    assert shared.source(tmp_path / "f20kHz_A20um_seed2") == (tmp_path / "base_seed2",
+                                                             pytest.approx(0.04))
+    assert shared.source(tmp_path / "f20kHz_A20um")[0] == tmp_path / "base"
+    assert shared.source(tmp_path / "base_seed2") is None
+    p = read_parameters(tmp_path / "f20kHz_A20um")
+    paper = casegen.load_library()["fidelity"]["paper"]
+    for key in ("pGas", "Lx", "Ly", "Lz", "nx", "ny", "vibratingHeight", "nzVibrating", "nzAbove"):
+        assert p[key] == pytest.approx(paper[key]), key
+    # the mean CN check needs 20 written times in each span
+    assert (p["endTime"] - p["vibrationStart"]) / p["writeInterval"] >= 40
+
+
+def test_fidelity_cases_must_copy_a_library_case(tmp_path):
+    text = casegen.LIBRARY.read_text().replace('like = "base"', 'like = "nosuch"')
+    (tmp_path / "templates").mkdir()
+    shutil.copytree(ROOT / "templates/fluidizedBed", tmp_path / "templates/fluidizedBed")
+    (tmp_path / "templates/library.toml").write_text(text)
+    with pytest.raises(CaseGenError, match=r"fidelity.study.cases.base_seed2.like = 'nosuch': "
+                                           "must name a case of the library"):
+        generate("study", library=tmp_path / "templates/library.toml", cases_dir=tmp_path / "c")
+    assert not (tmp_path / "c").exists()
 
 
 def test_comments_kept(tmp_path):
