@@ -16,9 +16,10 @@ def test_built_package_has_post_and_its_tables(tmp_path):
                    capture_output=True)
     built = {p.relative_to(lib).as_posix() for p in lib.rglob("*") if p.is_file()}
     source = {p.relative_to(ROOT).as_posix() for p in (ROOT / "fbald").rglob("*")
-              if p.is_file() and p.suffix in (".py", ".csv", ".txt") and "__pycache__" not in p.parts}
+              if p.is_file() and p.suffix in (".py", ".csv", ".txt", ".toml")
+              and "__pycache__" not in p.parts}
     assert {"fbald/post/__init__.py", "fbald/post/readers.py",
-            "fbald/data/compressible_gas.csv"} <= built
+            "fbald/data/compressible_gas.csv", "fbald/data/paper.toml"} <= built
     assert built == source
     # from outside the repository: the tables come from the built package
     out = subprocess.run([sys.executable, "-c",

@@ -91,3 +91,15 @@ def test_analysis_and_report_of_the_run(settled, tmp_path):
     for name in ("fig4a_pressure_drop.png", "fig10_distributions.png", "fig11_cn_x.png"):
         assert (tmp_path / "report" / name).stat().st_size > 10_000 and name in text
     assert (tmp_path / "report" / "report.html").is_file()
+    # two written times: too few for the mean CN's check, so the statistics
+    # are the latest written time's and the report says the window is not steady
+    assert not a.window.steady and a.window.samples["cn"] == 2
+    assert a.window_times == pytest.approx([4e-3])
+    assert "not steady" in text
+    # the compact copy (fbald.results) reports the same claims and cases
+    from fbald import results
+    saved = results.save_case(a, settled, tmp_path / "saved" / settled.name)
+    again = write_report([saved], tmp_path / "again")
+    assert (tmp_path / "again" / "claims.md").read_text() == (tmp_path / "report" / "claims.md").read_text()
+    cases = lambda md: md.read_text().split("## Cases", 1)[1].split("## Figures", 1)[0]  # noqa: E731
+    assert cases(again) == cases(md)
