@@ -8,5 +8,9 @@
   distance), coordination numbers, agglomerates;
 - ``signals``: spectra and the phase-resolved energy of a fluctuation;
 - ``profiles``: binned profiles along an axis;
+- ``stationarity``, ``window``: whether a series is steady, and the
+  statistics window of a case;
+- ``case``: one case's analysis over its window;
+- ``claims``: the paper's claims (fbald/data/paper.toml) judged;
 - ``figures``: matplotlib figures from the tables.
 """
