@@ -1,7 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # This file is part of fbald (GNU General Public License v3 or later, LICENSE).
 """Live view of a case's monitors: the latest values its function objects
-and its solver log wrote, as a text table refreshed while the case runs.
+and its solver log wrote, as a text table refreshed while the case runs,
+with since when the pressure drop and the bed height are steady
+(fbald.post.stationarity; the mean CN's is the report's, from the written
+cloud times).
 
 Sources (each under postProcessing/<name>/<start time>/, the latest start):
 pressureDrop (Pa), bedHeight (top of the cells with solid fraction > 0.1),
@@ -76,10 +79,15 @@ def snapshot(case: Path) -> dict:
     out["dp"] = float(dp["c1"].iloc[-1]) if dp is not None else None
     out["dpSteadySince"] = (stationarity.steady_since(dp["time"].to_numpy(), dp["c1"].to_numpy())
                             if dp is not None else None)
-    row = last_row(latest_file(case, "bedHeight", "fieldExtents.dat"))
+    ext = readers.read_dat(case, "bedHeight", "fieldExtents.dat")
     dz = p["vibratingHeight"] / p["nzVibrating"]
     # time, min (x y z), max (x y z) of the cell centres above the threshold
-    out["bedHeight"] = row[6] + 0.5 * dz if row and len(row) >= 7 else None
+    if ext is not None and ext.shape[1] >= 7:
+        out["bedHeight"] = float(ext["c6"].iloc[-1]) + 0.5 * dz
+        out["bedSteadySince"] = stationarity.steady_since(ext["time"].to_numpy(),
+                                                          ext["c6"].to_numpy())
+    else:
+        out["bedHeight"] = out["bedSteadySince"] = None
     row = last_row(latest_file(case, "cloudStatistics", "kinematicCloud.dat"))
     out["parcels"], out["mass"] = (int(row[1]), row[2]) if row else (None, None)
     row = last_row(latest_file(case, "nearWallProbes", "U.gas"))
@@ -105,7 +113,9 @@ def table(case: Path, s: dict) -> str:
              f"  pressure drop        {fmt(s['dp'])} Pa   "
              + ("steady since t = " + fmt(s["dpSteadySince"]) + " s"
                 if s.get("dpSteadySince") is not None else "not steady yet"),
-             f"  bed height           {fmt(None if s['bedHeight'] is None else 1e3 * s['bedHeight'])} mm",
+             f"  bed height           {fmt(None if s['bedHeight'] is None else 1e3 * s['bedHeight'])} mm   "
+             + ("steady since t = " + fmt(s["bedSteadySince"]) + " s"
+                if s.get("bedSteadySince") is not None else "not steady yet"),
              f"  particles            {fmt(s['parcels'], 'd') if s['parcels'] is not None else '-'}"
              f"   mass {fmt(s['mass'])} kg   kinetic energy {fmt(s['kinetic'])} J",
              f"  left via the outlet  {fmt(s['escaped'], 'd') if s['escaped'] is not None else '-'}"]

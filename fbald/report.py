@@ -115,6 +115,15 @@ def _since(v: dict, key: str) -> str:
     return "not steady" if v[key] is None else _fmt(v[key])
 
 
+def _pm(a: CaseAnalysis, key: str) -> str:
+    """A value with its window's standard error where it has one."""
+    v, e = a.values.get(key), a.errors.get(key)
+    text = _fmt(v)
+    if text != "-" and e is not None and math.isfinite(e):
+        text += f" ± {e:.2g}"
+    return text
+
+
 def case_table(cases: list[CaseAnalysis]) -> list[list[str]]:
     rows = []
     for a in cases:
@@ -125,8 +134,8 @@ def case_table(cases: list[CaseAnalysis]) -> list[list[str]]:
                      _since(v, "dp_steady_since"), _since(v, "bed_steady_since"),
                      _since(v, "cn_steady_since"),
                      "-" if a.window is None else _since(v, "window_start"),
-                     _fmt(v.get("steady_dp")), _fmt(v.get("dp_amp_f")), _fmt(v.get("mean_cn")),
-                     _fmt(v.get("p_cn0")), str(v.get("agglomerates", "-")), str(v.get("largest", "-")),
+                     _pm(a, "steady_dp"), _pm(a, "dp_amp_f"), _pm(a, "mean_cn"),
+                     _pm(a, "p_cn0"), str(v.get("agglomerates", "-")), str(v.get("largest", "-")),
                      _fmt(v.get("mean_speed")), _fmt(v.get("max_speed_x")),
                      _fmt(v.get("max_phase_energy")), _fmt(v.get("max_k_x"))])
     return rows

@@ -180,9 +180,10 @@ def load(folder: Path | str):
 def sources(cases_dir: Path | str, root: Path | str = RESULTS,
             fidelity: str | None = None) -> list[Path]:
     """The folders ``fbald report`` shows by default: each case of cases/
-    with its own results, else its saved copy in root/<fidelity>/, then the
-    saved cases that cases/ lacks (more seeds). The fidelity: the one given;
-    else that of the cases that ran; else the most faithful saved one."""
+    with its own results, else its saved copy in root/<fidelity>/ (else the
+    case itself, if of that fidelity), then the saved cases that cases/
+    lacks (more seeds). The fidelity: the one given; else that of the cases
+    that ran; else the most faithful saved one."""
     cases = sorted(c.parent.parent for c in Path(cases_dir).glob("*/system/controlDict"))
     ran = [c for c in cases if has_results(c)]
     root = Path(root)
@@ -202,6 +203,8 @@ def sources(cases_dir: Path | str, root: Path | str = RESULTS,
             saved.pop(c.name, None)
         elif c.name in saved:
             out.append(saved.pop(c.name))
+        elif fidelity_of(c) == fidelity:
+            out.append(c)     # not run yet: the report says it has no data
     out += list(saved.values())
     return out or cases
 
