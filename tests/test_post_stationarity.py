@@ -3,8 +3,9 @@
 """fbald.post.stationarity on signals whose answer is known from the
 statistics of the test itself: white noise (its batch means independent and
 normal, so the t-test's false-alarm rate is exactly 5 %), a linear drift of
-many standard errors, and an exponential relaxation whose tail falls below
-the noise after a known number of time constants."""
+many standard errors, and exponential relaxations whose tail falls below
+the noise after a known number of time constants, one of them over within
+the first tenth of the window."""
 import math
 
 import numpy as np
@@ -54,6 +55,23 @@ def test_relaxation_is_steady_once_its_tail_is_below_the_noise():
         y = 20 * np.exp(-t / tau) + noise(seed, n)
         since = st.steady_since(t, y)
         assert since is not None and 2 * tau < since < 8 * tau, (seed, since / tau)
+
+
+def test_a_transient_inside_the_first_tenth_is_seen():
+    """y = 20 exp(-t/tau) + unit noise with tau = T/50 and T/100, 2000
+    samples: the transient is over within the first tenth of the window
+    (the start-up test's head), where it moves one batch mean only; judged
+    against the noise of the steady tail it is 50-100 standard errors, so
+    the signal is steady only once the window starts past it: 2-8 tau, the
+    first of the 20 starts after 2 tau (T/25.3 apart) included."""
+    n = 2000
+    t = np.linspace(0, T, n)
+    for tau in (T / 50, T / 100):
+        for seed in range(5):
+            y = 20 * np.exp(-t / tau) + noise(seed, n)
+            assert not st.check(t, y).steady
+            since = st.steady_since(t, y)
+            assert since is not None and 2 * tau < since < 8 * tau, (tau, seed, since / tau)
 
 
 def test_steady_signal_is_steady_from_the_start_and_drift_never():

@@ -25,11 +25,11 @@ def relax(t, tau, amp=20.0, seed=0, t0=0.0):
 
 
 def test_window_starts_where_the_slowest_quantity_is_steady():
-    """Three quantities relaxing with tau = T/20, T/14, T/10: each steady
+    """Three quantities relaxing with tau = T/50, T/20, T/10: each steady
     from 2-8 of its own tau (the stationarity tests' bound), the window
     from the latest of them."""
     t = np.linspace(0, T, 2000)
-    taus = {"dp": T / 20, "bed": T / 14, "cn": T / 10}
+    taus = {"dp": T / 50, "bed": T / 20, "cn": T / 10}
     w = win.statistics_window({q: (t, relax(t, tau, seed=k)) for k, (q, tau)
                                in enumerate(taus.items())}, -math.inf)
     assert w.steady and w.reason() == ""

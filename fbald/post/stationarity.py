@@ -11,9 +11,13 @@ each at 2.5 % so that a steady signal fails either at most 5 % of the time:
   window must be inside ``T_CRIT`` of its own standard error (two-sided
   Student's t, batches - 2 degrees of freedom);
 - start-up (Geweke's comparison): the mean of the first tenth against the
-  mean of the last half, each with its batch-means standard error (5
-  batches), within ``T_CRIT`` of their difference's; a transient that has died within the
-  first batches bends the line without tilting it, and this sees it.
+  mean of the last half, within ``T_CRIT`` of their difference's standard
+  error; both means' errors come from the last half's batch means (10
+  batches, scaled to each part's length), the noise of the steady process
+  the null hypothesis has, so that a transient inside the first tenth
+  does not hide itself by inflating its own error. A transient that has
+  died within the first batches bends the line without tilting it, and
+  this sees it.
 
 ``steady_since`` moves the window's start forward until the rest of the
 signal passes both.
@@ -27,8 +31,8 @@ import numpy as np
 
 BATCHES = 10
 #: Two-sided 2.5 % point of Student's t with 8 degrees of freedom: the
-#: drift test's BATCHES - 2, and about the start-up test's (two standard
-#: errors of 5 batch means each, Welch)
+#: drift test's BATCHES - 2 (the start-up test's 9, from 10 batch means,
+#: is a little under it: 2.69)
 T_CRIT = 2.752
 
 
@@ -67,7 +71,11 @@ def check(t, y, batches: int = BATCHES) -> Verdict:
     n = len(y)
     head, tail = y[: max(n // 10, 5)], y[n // 2:]
     shift = float(head.mean() - tail.mean())
-    se = math.hypot(mean_error(head), mean_error(tail))
+    # the noise of a mean from the tail's batch means alone: under the null
+    # (one steady process) it is the head's too, and a transient inside the
+    # head does not inflate it
+    means = np.array([b.mean() for b in np.array_split(tail, batches)])
+    se = math.sqrt(means.var(ddof=1) * (len(tail) / batches / len(head) + 1 / batches))
     z = shift / se if se > 0 else (0.0 if shift == 0 else math.inf)
     steady = abs(trend) <= T_CRIT * error and abs(z) <= T_CRIT
     return Verdict(steady, trend, error, shift, z, float(y.mean()), standard_error(yb))
