@@ -19,8 +19,10 @@ from .parameters import read_parameters
 from .post.case import CaseAnalysis, analyse
 from .post.readers import ReadError
 
-PAPER_PARTICLES = 43000
-PAPER_TIME = 0.7
+#: The paper's bed and times (fbald/data/paper.toml)
+SETUP = claims.load()["setup"]
+PAPER_PARTICLES = SETUP["particles"]
+PAPER_TIME = SETUP["analysis_time"]
 
 SPEED_HEAD = ["knob", "point", "wall (s)", "CPU (s)", "err Δp", "err bed height", "err mean CN",
               "err P(CN=0)", "err agglomerate size", "err Δp at f", "err wall gas velocity at f",
@@ -44,7 +46,8 @@ def why_different(a: CaseAnalysis | None, key: str) -> str:
         reasons.append(f"{n} particles, not {PAPER_PARTICLES}")
     if a.time is not None and a.time < 0.5 * PAPER_TIME:
         reasons.append(f"analysed at {a.time:.3g} s, not {PAPER_TIME} s"
-                       + (f" (vibration from {float(p['vibrationStart']):.3g} s, not 0.5 s)"
+                       + (f" (vibration from {float(p['vibrationStart']):.3g} s, not "
+                          f"{SETUP['vibration_start']:g} s)"
                           if float(p.get("amplitude", 0)) > 0 else ""))
     ch = {c.topic: c for c in scene.choices(p)}
     if key == "max_k_x":
