@@ -88,7 +88,7 @@ def bed_parameters(bed: str, over: dict) -> dict:
     f = float(p["frequency"])
     p["deltaT"] = 1.0 / (steps * f)
     p["endTime"] = p["vibrationStart"] + spec["periods"] / f
-    p["writeInterval"] = p["endTime"]
+    p["writeInterval"] = over.get("writeInterval", p["endTime"])
     return p
 
 

@@ -40,8 +40,9 @@ from sweep_cases import make_case
 from sweep_points import Point, bed_parameters, template
 
 
-def run_point(folder: Path) -> dict:
-    """Mesh and pack, then run the solver alone under the clocks."""
+def run_point(folder: Path, measured=None) -> dict:
+    """Mesh and pack, then run the solver alone under the clocks; the
+    statistics by ``measured`` (default: measure)."""
     run_app("blockMesh", folder)
     run_app("fbald", folder, "packing", ".", log="log.packing")
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -51,7 +52,7 @@ def run_point(folder: Path) -> dict:
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     log = (folder / "log.ultrasonicDPMFoam").read_text(errors="replace")
-    return {"wall_s": wall, "cpu_s": cpu, **sub_steps(log), **measure(folder)}
+    return {"wall_s": wall, "cpu_s": cpu, **sub_steps(log), **(measured or measure)(folder)}
 
 
 def sub_steps(log: str) -> dict:
@@ -104,7 +105,8 @@ def failed(err: Exception, folder: Path) -> dict:
 
 
 def run_sweep(bed: str, scratch: Path, selected: list[Point], progress=print,
-              keep: bool = False, cache: Path | None = None, build: str = "") -> list[dict]:
+              keep: bool = False, cache: Path | None = None, build: str = "",
+              measured=None) -> list[dict]:
     """Run the points one at a time (shared settings run once); rows with errors.
 
     The template is copied once into ``scratch`` (others may edit it while
@@ -132,7 +134,7 @@ def run_sweep(bed: str, scratch: Path, selected: list[Point], progress=print,
                 make_case(folder, bed, pt, snapshot)
                 progress(f"{head} ...")
                 try:
-                    done[key] = run_point(folder) | {"note": ""}
+                    done[key] = run_point(folder, measured) | {"note": ""}
                 except (RunError, FoamError) as err:
                     done[key] = failed(err, folder)
                 if not keep and not done[key]["note"]:
