@@ -76,6 +76,7 @@ SPECS: dict[str, Spec] = {
     "nParticles": Spec(int, "", 1),
     "packingGap": Spec(float, "", 0, 1, lo_open=True, hi_open=True),
     "packingSeed": Spec(int, "", 0),
+    "packingVacancies": Spec(float, "", 0, 0.5, hi_open=True),
     "couplingSmoothing": Spec(str, "", allowed=("none", "diffusion")),
     "smoothingBandwidth": Spec(float, "particle diameters", 0, 20, lo_open=True),
     "deltaT": pos("s"), "endTime": pos("s"), "writeInterval": pos("s"),
@@ -158,6 +159,6 @@ def check(p: dict) -> None:
              f"such that the DEM sub-step is at most {scene.MAX_DEM_RAYLEIGH} Rayleigh steps")
     try:
         lattice_bed(p["nParticles"], p["dParticle"], (p["Lx"], p["Ly"], p["Lz"]),
-                    p["packingGap"], p["packingSeed"])
+                    p["packingGap"], p["packingSeed"], p.get("packingVacancies", 0.0))
     except ValueError as err:
         fail("nParticles", p["nParticles"], f"a count whose lattice fits the box ({err})")

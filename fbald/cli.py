@@ -16,7 +16,8 @@ def cmd_packing(args) -> int:
     try:
         xyz = lattice_bed(int(p["nParticles"]), float(p["dParticle"]),
                           (float(p["Lx"]), float(p["Ly"]), float(p["Lz"])),
-                          float(p["packingGap"]), int(p["packingSeed"]))
+                          float(p["packingGap"]), int(p["packingSeed"]),
+                          float(p.get("packingVacancies", 0.0)))
     except ValueError as err:
         print(f"fbald packing: {err}", file=sys.stderr)
         return 2

@@ -112,6 +112,8 @@ GENERATOR = [
      ["wallSurfaceEnergy", "-1e-05", "[0, inf) J/m2"]),
     ("negative packing seed", (A, "packingSeed", "-1"), [],
      ["packingSeed", "-1", "an integer in [0, inf)"]),
+    ("half the lattice vacant", (A, "packingVacancies", "0.5"), [],
+     ["packingVacancies", "0.5", "[0, 0.5)"]),
     ("unknown smoothing", (A, "couplingSmoothing", '"gaussian"'), [],
      ["couplingSmoothing", "gaussian", "none, diffusion"]),
     ("zero smoothing bandwidth", (A, "smoothingBandwidth", "0.0"), [],

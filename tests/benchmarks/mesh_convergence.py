@@ -53,9 +53,12 @@ SEEDS = (1, 2)
 #: statistics window, which ends where the wall starts: the fluidized bed's
 #: second half (the packed lattice compacts first; the two vibration periods
 #: after it carry the acoustics, not the bed's statistics)
+#: The packed lattice has 5 % of its sites left empty at random, so that
+#: the two seeds are two structures of the same mean packing, not one
+#: structure jittered twice (whose spread stays near zero for milliseconds)
 PROTOCOL = {
-    "smoke": dict(vibrationStart=2e-3, writeInterval=1e-4, window=1e-3),
-    "quick": dict(vibrationStart=4e-3, writeInterval=1e-4, window=2e-3),
+    "smoke": dict(vibrationStart=2e-3, writeInterval=1e-4, packingVacancies=0.05, window=1e-3),
+    "quick": dict(vibrationStart=4e-3, writeInterval=1e-4, packingVacancies=0.05, window=2e-3),
 }
 STATS = ("steady_dp", "bed_height", "mean_cn", "p_cn0", "mean_agglomerate")
 
@@ -74,7 +77,7 @@ def window_statistics(folder: Path, start: float) -> dict:
     t = dp["time"].to_numpy()
     y = dp.iloc[:, 1].to_numpy()
     w = (t >= start - 1e-12) & (t <= end)
-    out["steady_dp"], out["se_steady_dp"] = float(y[w].mean()), stationarity._mean_error(y[w])
+    out["steady_dp"], out["se_steady_dp"] = float(y[w].mean()), stationarity.mean_error(y[w])
     try:
         out["dp_window_steady"] = int(stationarity.check(t[w], y[w]).steady)
     except ValueError:
@@ -213,6 +216,8 @@ def main() -> int:
     ap.add_argument("--bed", choices=tuple(PROTOCOL), default="smoke")
     ap.add_argument("--settings", nargs="+", choices=("none", "diffusion"),
                     default=["none", "diffusion"], help="coupling smoothing settings to run")
+    ap.add_argument("--name", default="",
+                    help="suffix of the result files (another bandwidth's sweep)")
     args = ap.parse_args()
     cells = sorted(args.cells, reverse=True)
     settings = tuple(args.settings)
@@ -230,7 +235,7 @@ def main() -> int:
     cols = ["knob", "label", "value", "cpu_s", "wall_s", *STATS, *(f"se_{m}" for m in STATS),
             "snapshots", "dp_window_steady", "cn_window_steady", "note"]
     rows.sort(key=lambda r: (r["knob"], -float(r["value"])))
-    with open(RESULTS / f"mesh_convergence_{bed}.csv", "w", newline="") as fh:
+    with open(RESULTS / f"mesh_convergence_{bed}{args.name}.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=cols, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
@@ -239,7 +244,8 @@ def main() -> int:
           f"Solver build: {solver_id()}.", "",
           f"The speed-against-error {bed} bed ({p['nParticles']} particles of "
           f"{p['dParticle'] * 1e6:g} µm, {p['Lx'] * 1e3:g} x {p['Ly'] * 1e3:g} x "
-          f"{p['Lz'] * 1e3:g} mm, {p['gasModel']} gas, fluidized from a packed lattice to "
+          f"{p['Lz'] * 1e3:g} mm, {p['gasModel']} gas, fluidized from a packed lattice with "
+          f"{p['packingVacancies']:.0%} of its sites empty at random to "
           f"{p['vibrationStart'] * 1e3:g} ms, then 2 periods at "
           f"{p['frequency'] / 1e3:g} kHz / {p['amplitude'] * 1e6:g} µm) on isotropic meshes, "
           f"two packing seeds; smoothing diffusion at {args.bandwidth:g} d (kernel standard "
@@ -269,8 +275,8 @@ def main() -> int:
             f"{steady.get(int(r['dp_window_steady']), '-')}, "
             f"{steady.get(int(r['cn_window_steady']), '-')} |")
     md += ["", "## Successive differences, errors and noise", ""] + summary(rows, cells, settings)
-    (RESULTS / f"mesh_convergence_{bed}.md").write_text("\n".join(md) + "\n")
-    print(f"wrote {RESULTS / f'mesh_convergence_{bed}.md'}")
+    (RESULTS / f"mesh_convergence_{bed}{args.name}.md").write_text("\n".join(md) + "\n")
+    print(f"wrote {RESULTS / f'mesh_convergence_{bed}{args.name}.md'}")
     return 0
 
 
