@@ -46,6 +46,10 @@ Description
     libfbaldCouplingSmoothing); without the file they stay in the cell of
     each parcel, as upstream.
 
+    An ALD precursor and each particle's coverage of it follow the gas
+    where constant/coatingProperties selects a coating model
+    (libfbaldCoating); without the file there is none.
+
 Usage
     ultrasonicDPMFoam [-cloud name] [-parallel]
 
@@ -65,6 +69,7 @@ Usage
 #include "meshObjectHold.H"
 #include "couplingSmoothing.H"
 #include "gasCompressibility.H"
+#include "coatingModel.H"
 
 // Upstream's createFields.H names the cloud type through this macro: the
 // colliding cloud with Cartesian DEM sub-cycles (cartesianSubCycles)
@@ -100,6 +105,7 @@ int main(int argc, char *argv[])
     #include "createUcf.H"
     #include "createCouplingSmoothing.H"
     #include "createGas.H"
+    #include "createCoating.H"
     #include "initContinuityErrs.H"
 
     // Stokes flow: the turbulence model holds only the near-wall distance
@@ -186,6 +192,12 @@ int main(int argc, char *argv[])
         if (gas.compressible())
         {
             #include "gasMassBalance.H"
+        }
+
+        // The precursor and the particles' coverage, after the gas
+        if (coating.active())
+        {
+            coating.correct(kinematicCloud, alphac, alphacf*phic, smoothing);
         }
 
         // The cloud's positions file is evaluated as its tracking was: on

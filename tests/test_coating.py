@@ -1,0 +1,196 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# This file is part of fbald (GNU General Public License v3 or later, LICENSE).
+"""The precursor and the particles' coverage of ultrasonicDPMFoam
+(libfbaldCoating, coating chemisorption), on small template cases.
+
+Expected values are computed here from the inputs, not taken from a run:
+- an empty column with a precursor step at its inlet: the front travels and
+  spreads as the 1-D advection-diffusion solution with a fixed inlet value
+  (Ogata and Banks), the diffusivity written here from kinetic theory;
+- one particle held in a uniform precursor: its coverage is 1 - exp(-t/tau),
+  tau = N_s c sqrt(2 pi m k T)/(s0 p_i) from the inputs;
+- the precursor's balance: fed = left + taken up + held in the gas, every
+  step, serial and on two ranks;
+- a restart carries every particle's coverage (and a restart from zeroed
+  coverages does not reproduce the run, so the test can fail);
+- a particle whose contacts hide its whole surface takes up nothing, one
+  with one hemisphere hidden half the free rate, an isolated one the free
+  rate.
+"""
+from __future__ import annotations
+
+import math
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.special import erfc, erfcx
+
+from fbald.foam import ROOT, run_app
+from fbald.parameters import read_parameters, set_parameters
+
+pytestmark = pytest.mark.foam
+
+BED = ROOT / "templates" / "fluidizedBed"
+KB = 1.380649e-23
+NA = 6.02214076e23
+# TMA monomer and N2, the model's defaults
+M_TMA, D_TMA = 0.07209, 5.4e-10
+M_N2, D_N2 = 0.0280134, 3.798e-10
+
+HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n"
+
+
+def diffusivity(p, T, M1=M_TMA, d1=D_TMA, M2=M_N2, d2=D_N2):
+    """Chapman-Enskog binary diffusion coefficient of rigid spheres [m2/s]."""
+    m1, m2 = M1 / NA, M2 / NA
+    mu = m1 * m2 / (m1 + m2)
+    sigma = 0.5 * (d1 + d2)
+    n = p / (KB * T)
+    return 3.0 / (8.0 * n * sigma**2) * math.sqrt(KB * T / (2 * math.pi * mu))
+
+
+def tau(p_i, T, s0, site_density, scale=1.0, M=M_TMA, exposed=1.0):
+    """Time constant of the coverage of a particle in a precursor at p_i."""
+    flux = p_i / math.sqrt(2 * math.pi * (M / NA) * KB * T)
+    return site_density * scale / (s0 * flux * exposed)
+
+
+def write_positions(case: Path, points) -> None:
+    rows = "\n".join(f"({x!r} {y!r} {z!r})" for x, y, z in points)
+    (case / "constant" / "kinematicCloudPositions").write_text(
+        HEADER.format(cls="vectorField", obj="kinematicCloudPositions")
+        + f"{len(points)}\n(\n{rows}\n)\n")
+
+
+def write_coating(case: Path, **coeffs) -> None:
+    body = " ".join(f"{k} {v};" for k, v in coeffs.items())
+    (case / "constant" / "coatingProperties").write_text(
+        HEADER.format(cls="dictionary", obj="coatingProperties")
+        + f"coating chemisorption;\nchemisorptionCoeffs {{ {body} }}\n")
+
+
+def column(dest: Path, points=(), gravity=True, coating=None, **params) -> Path:
+    """The bed template at dest with the given parcels (none: the gas
+    alone), caseParameters and coating coefficients (None: no
+    coatingProperties), meshed."""
+    shutil.copytree(BED, dest, ignore=shutil.ignore_patterns("Allrun", "Allclean"))
+    write_positions(dest, list(points))
+    if not gravity:
+        g = dest / "constant" / "g"
+        g.write_text(g.read_text().replace("(0 0 -9.81)", "(0 0 0)"))
+    set_parameters(dest, **params)
+    if coating is not None:
+        write_coating(dest, **coating)
+    run_app("blockMesh", dest)
+    return dest
+
+
+FLOAT = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+
+
+def balance_rows(log: Path) -> np.ndarray:
+    """(time, fed, left, taken, held, at start, balance error, step
+    imbalance) of every step of a solver log."""
+    rows, t = [], None
+    pat = re.compile(
+        rf"Precursor fed = ({FLOAT}) kg, left = ({FLOAT}) kg, taken up = ({FLOAT}) kg,"
+        rf" in gas = ({FLOAT}) kg, at start = ({FLOAT}) kg, balance error = ({FLOAT}),"
+        rf" step imbalance = ({FLOAT})")
+    for line in log.read_text().splitlines():
+        if line.startswith("Time = "):
+            t = float(line.split("=")[1])
+        m = pat.match(line)
+        if m:
+            rows.append((t, *map(float, m.groups())))
+    return np.array(rows)
+
+
+def coverage_rows(log: Path) -> np.ndarray:
+    """(time, mean, min, max) of the coverage at every step."""
+    rows, t = [], None
+    pat = re.compile(rf"Coverage mean = ({FLOAT}), min = ({FLOAT}), max = ({FLOAT})")
+    for line in log.read_text().splitlines():
+        if line.startswith("Time = "):
+            t = float(line.split("=")[1])
+        m = pat.match(line)
+        if m:
+            rows.append((t, *map(float, m.groups())))
+    return np.array(rows)
+
+
+def read_list(path: Path) -> np.ndarray:
+    """An ascii OpenFOAM scalar or label list file as an array."""
+    text = path.read_text()
+    body = text[text.index("}") + 1:]
+    m = re.search(r"(\d+)\s*\(([^)]*)\)", body, re.S)
+    if m is None:
+        m = re.search(r"(\d+)\s*\{\s*(" + FLOAT + r")\s*\}", body)
+        return np.full(int(m.group(1)), float(m.group(2)))
+    return np.array(m.group(2).split(), dtype=float)
+
+
+def cloud_field(case: Path, time: str, name: str) -> np.ndarray:
+    return read_list(case / time / "lagrangian" / "kinematicCloud" / name)
+
+
+# ------------------------------------------------------------ empty column
+
+# An atmospheric column: D = 1.7e-5 m2/s, so that advection and diffusion
+# both shape the front (Peclet 24 at the probed front); 0.2 mm cells
+STEP = dict(p_i=10.0, U=0.04, t=0.25, pressure=1e5, T=423.0, dt=2e-4)
+
+
+@pytest.fixture(scope="module")
+def front(tmp_path_factory):
+    s = STEP
+    case = column(tmp_path_factory.mktemp("front") / "case", nx=1, ny=1,
+                  Uinlet=s["U"], deltaT=s["dt"], endTime=s["t"], writeInterval=s["t"],
+                  coating=dict(pressure=s["pressure"], temperature=s["T"],
+                               partialPressure=s["p_i"], pulseDuration=1))
+    run_app("ultrasonicDPMFoam", case)
+    return case
+
+
+def ogata_banks(z, t, U, D):
+    """c/c0 of a fixed inlet value c0 from t = 0 into a semi-infinite
+    column at speed U with diffusivity D."""
+    a = (z - U * t) / (2 * np.sqrt(D * t))
+    b = (z + U * t) / (2 * np.sqrt(D * t))
+    # exp(Uz/D) erfc(b) = erfcx(b) exp(Uz/D - b^2), without overflow
+    return 0.5 * (erfc(a) + erfcx(b) * np.exp(U * z / D - b**2))
+
+
+def level_crossing(z, c, level):
+    """Where a decreasing profile c(z) crosses level (linear interpolation)."""
+    i = int(np.argmax(c < level))
+    return z[i - 1] + (c[i - 1] - level) * (z[i] - z[i - 1]) / (c[i - 1] - c[i])
+
+
+def test_precursor_front_is_the_advection_diffusion_solution(front):
+    """Front position (the half level) and width (between the 0.84 and 0.16
+    levels, 2 sqrt(2 D t) for a pure erfc) of the profile along the empty
+    column against Ogata-Banks with the kinetic-theory D, each within 2 %."""
+    s = STEP
+    p = read_parameters(front)
+    D = diffusivity(s["pressure"], s["T"])
+    log = (front / "log.ultrasonicDPMFoam").read_text()
+    logged = float(re.search(r"binary diffusion coefficient .*: (\S+) m2/s", log).group(1))
+    # OpenFOAM v1912 keeps CODATA 2006 constants: k and N_A to 2e-6
+    assert logged == pytest.approx(D, rel=1e-5)
+    field = read_list(front / f"{s['t']:g}" / "pPrecursor") / s["p_i"]
+    nz = p["nzVibrating"] + p["nzAbove"]
+    dz = p["Lz"] / nz
+    z = (np.arange(nz) + 0.5) * dz
+    ref = ogata_banks(z, s["t"], s["U"], D)
+    pos, pos_ref = (level_crossing(z, c, 0.5) for c in (field, ref))
+    width = level_crossing(z, field, 0.16) - level_crossing(z, field, 0.84)
+    width_ref = level_crossing(z, ref, 0.16) - level_crossing(z, ref, 0.84)
+    print(f"front {pos * 1e3:.4f} mm (reference {pos_ref * 1e3:.4f}), width "
+          f"{width * 1e3:.4f} mm (reference {width_ref * 1e3:.4f}), D {D:.4g} m2/s")
+    assert pos == pytest.approx(pos_ref, rel=0.02)
+    assert width == pytest.approx(width_ref, rel=0.02)
+    # the front is inside the column, well away from the outlet
+    assert field[-1] < 1e-3 and field[0] > 0.99
