@@ -81,6 +81,9 @@ def column(dest: Path, points=(), gravity=True, coating=None, **params) -> Path:
     if not gravity:
         g = dest / "constant" / "g"
         g.write_text(g.read_text().replace("(0 0 -9.81)", "(0 0 0)"))
+        # nothing drives the parcels: the health guard's reference speed is 0
+        cd = dest / "system" / "controlDict"
+        cd.write_text(cd.read_text().replace("adjustTimeStep", "maxParticleSpeed 1;\nadjustTimeStep", 1))
     set_parameters(dest, **params)
     if coating is not None:
         write_coating(dest, **coating)
@@ -194,3 +197,85 @@ def test_precursor_front_is_the_advection_diffusion_solution(front):
     assert width == pytest.approx(width_ref, rel=0.02)
     # the front is inside the column, well away from the outlet
     assert field[-1] < 1e-3 and field[0] > 0.99
+
+
+# ------------------------------------------------------------ held particles
+
+# Gas at rest at p_i everywhere, no gravity, two cells (4 and 16 mm tall):
+# the particles stay where they are placed. The sticking probability is
+# small so that a particle takes up 1e-7 of its cell's precursor: the gas
+# stays uniform, and tau is the free particle's
+HELD = dict(p_i=10.0, T=423.0, s0=1e-6, Ns=5.7e18, scale=2.65e-5)
+HELD_CELLS = dict(nx=1, ny=1, nzVibrating=1, nzAbove=1, Uinlet=0.0,
+                  deltaT=1e-5, endTime=3e-3, writeInterval=3e-3)
+
+
+def held_coating(**extra):
+    h = HELD
+    return dict(temperature=h["T"], partialPressure=h["p_i"],
+                initialPartialPressure=h["p_i"], stickingProbability=h["s0"],
+                siteDensity=h["Ns"], siteDensityScale=h["scale"], pulseDuration=1,
+                **extra)
+
+
+@pytest.fixture(scope="module")
+def single(tmp_path_factory):
+    case = column(tmp_path_factory.mktemp("single") / "case", [(1.5e-3, 2e-4, 2e-3)],
+                  gravity=False, coating=held_coating(), **HELD_CELLS)
+    run_app("ultrasonicDPMFoam", case)
+    return case
+
+
+def test_held_particle_coverage_is_first_order(single):
+    """A particle alone in a uniform precursor: theta(t) = 1 - exp(-t/tau)
+    at every step to 1e-6, tau = N_s c sqrt(2 pi m k T)/(s0 p_i) (about
+    1 ms here), over three tau."""
+    h = HELD
+    t0 = tau(h["p_i"], h["T"], h["s0"], h["Ns"], h["scale"])
+    rows = coverage_rows(single / "log.ultrasonicDPMFoam")
+    assert len(rows) == round(HELD_CELLS["endTime"] / HELD_CELLS["deltaT"])
+    expected = 1 - np.exp(-rows[:, 0] / t0)
+    err = np.max(np.abs(rows[:, 1] - expected))
+    print(f"tau {t0 * 1e3:.4f} ms, final coverage {rows[-1, 1]:.6f}, largest error {err:.2e}")
+    assert err < 1e-6
+    assert rows[-1, 1] > 0.9
+    # the dimer's molar mass would give tau sqrt(2) longer
+    assert np.max(np.abs(rows[:, 1] - (1 - np.exp(-rows[:, 0] / (math.sqrt(2) * t0))))) > 1e-2
+
+
+R_P = 20e-6   # the template's particle radius
+
+
+@pytest.fixture(scope="module")
+def shadowed(tmp_path_factory):
+    """A chain of three touching particles along x and one alone; each
+    contact hides a hemisphere (capRadius = R): the chain's middle particle
+    is hidden whole, its ends half."""
+    gap = 2 * R_P - 5e-8        # 50 nm overlap
+    chain = [(0.8e-3 + k * gap, 2e-4, 2e-3) for k in range(3)]
+    alone = (2.2e-3, 2e-4, 2e-3)
+    case = column(tmp_path_factory.mktemp("shadow") / "case", chain + [alone],
+                  gravity=False, coating=held_coating(capRadius=R_P), **HELD_CELLS)
+    run_app("ultrasonicDPMFoam", case)
+    return case
+
+
+def test_shadowed_particle_takes_up_nothing(shadowed):
+    """Coverage at the end: the middle of the chain 0 (its two contacts hide
+    its whole surface), the ends 1 - exp(-t/(2 tau)), the particle alone
+    1 - exp(-t/tau), each to 1e-6."""
+    h = HELD
+    t_end = f"{HELD_CELLS['endTime']:g}"
+    theta = cloud_field(shadowed, t_end, "coverage")
+    ids = cloud_field(shadowed, t_end, "origId").astype(int)
+    by_id = dict(zip(ids, theta))
+    assert sorted(by_id) == [0, 1, 2, 3]
+    t0 = tau(h["p_i"], h["T"], h["s0"], h["Ns"], h["scale"])
+    t = HELD_CELLS["endTime"]
+    print({k: round(v, 7) for k, v in by_id.items()}, f"free {1 - math.exp(-t / t0):.7f}")
+    assert by_id[1] == 0.0
+    assert by_id[0] == pytest.approx(1 - math.exp(-t / (2 * t0)), abs=1e-6)
+    assert by_id[2] == pytest.approx(1 - math.exp(-t / (2 * t0)), abs=1e-6)
+    assert by_id[3] == pytest.approx(1 - math.exp(-t / t0), abs=1e-6)
+    # the copy beside the cloud's fields is the parcel's slot
+    assert np.array_equal(theta, cloud_field(shadowed, t_end, "tTurb"))
