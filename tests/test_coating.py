@@ -85,6 +85,9 @@ def column(dest: Path, points=(), gravity=True, coating=None, **params) -> Path:
         cd = dest / "system" / "controlDict"
         cd.write_text(cd.read_text().replace("adjustTimeStep", "maxParticleSpeed 1;\nadjustTimeStep", 1))
     set_parameters(dest, **params)
+    # 17 digits: a restart reads back the very doubles written
+    cd = dest / "system" / "controlDict"
+    cd.write_text(cd.read_text().replace("writePrecision  10;", "writePrecision  17;"))
     if coating is not None:
         write_coating(dest, **coating)
     run_app("blockMesh", dest)
@@ -255,7 +258,8 @@ def shadowed(tmp_path_factory):
     chain = [(0.8e-3 + k * gap, 2e-4, 2e-3) for k in range(3)]
     alone = (2.2e-3, 2e-4, 2e-3)
     case = column(tmp_path_factory.mktemp("shadow") / "case", chain + [alone],
-                  gravity=False, coating=held_coating(capRadius=R_P), **HELD_CELLS)
+                  gravity=False, coating=held_coating(capRadius=R_P),
+                  **{**HELD_CELLS, "writeInterval": HELD_CELLS["endTime"] / 2})
     run_app("ultrasonicDPMFoam", case)
     return case
 
@@ -279,3 +283,119 @@ def test_shadowed_particle_takes_up_nothing(shadowed):
     assert by_id[3] == pytest.approx(1 - math.exp(-t / t0), abs=1e-6)
     # the copy beside the cloud's fields is the parcel's slot
     assert np.array_equal(theta, cloud_field(shadowed, t_end, "tTurb"))
+
+
+# ------------------------------------------------------------ a small bed
+
+# The base bed cut down: a 2 mm column of 0.2 mm cells, 120 particles, the
+# left wall vibrating (the mesh moves); two 0.5 ms pulses with purges. The
+# physical sites: the bed takes up a good part of what is fed
+BED_PARAMS = dict(Lz=2e-3, vibratingHeight=1e-3, nzVibrating=5, nzAbove=5, nParticles=120,
+                  amplitude=2e-6, frequency=20e3, meshMotion="dynamicMotionSolverFvMesh",
+                  deltaT=1e-5, endTime=1.6e-3, writeInterval=8e-4)
+BED_COATING = dict(partialPressure=10, pulseStart=1e-4, pulseDuration=5e-4, purgeDuration=5e-4,
+                   pulses=2, stickingProbability=0.01, siteDensityScale=1, capRadius=1.27e-6)
+
+
+def bed(dest: Path, **coating) -> Path:
+    """The small bed at dest with its coating, written at 17 digits (a
+    restart reads back the very doubles written)."""
+    shutil.copytree(BED, dest, ignore=shutil.ignore_patterns("Allrun", "Allclean"))
+    set_parameters(dest, **BED_PARAMS)
+    cd = dest / "system" / "controlDict"
+    cd.write_text(cd.read_text().replace("writePrecision  10;", "writePrecision  17;"))
+    write_coating(dest, **{**BED_COATING, **coating})
+    return dest
+
+
+@pytest.fixture(scope="module")
+def beds(tmp_path_factory):
+    """The small bed run serially and on 2 ranks (fbald run)."""
+    from fbald import run as fbald_run
+    root = tmp_path_factory.mktemp("bed")
+    serial, parallel = bed(root / "serial"), bed(root / "parallel")
+    fbald_run.run_case(serial, progress=False)
+    fbald_run.run_case(parallel, nprocs=2, progress=False)
+    return serial, parallel
+
+
+@pytest.mark.parametrize("which", ["serial", "2 ranks"])
+def test_precursor_balance_closes_every_step(beds, which):
+    """fed = left + taken up + held in the gas at every step to 1e-8 of
+    what was fed, while the wall vibrates, the pulse starts and stops and
+    the bed takes up a tenth or more of it."""
+    case = beds[0] if which == "serial" else beds[1]
+    rows = balance_rows(case / "log.ultrasonicDPMFoam")
+    assert len(rows) == round(BED_PARAMS["endTime"] / BED_PARAMS["deltaT"])
+    fed, left, taken, held, start = rows[-1, 1:6]
+    worst = np.max(np.abs(rows[:, 6]))
+    print(f"{which}: fed {fed:.4e} kg, left {left:.4e}, taken {taken:.4e}, held {held:.4e}; "
+          f"largest balance error {worst:.2e} of fed")
+    assert start == 0.0
+    # recomputed here from the logged totals
+    closure = np.abs(rows[:, 1] - rows[:, 2] - rows[:, 3] - rows[:, 4]) / np.maximum(rows[:, 1], 1e-300)
+    assert np.max(closure[rows[:, 1] > 0]) < 1e-8
+    assert worst < 1e-8
+    assert taken > 0.1 * fed and left > 0
+
+
+def zero_coverage(case: Path, time: str) -> None:
+    """Set every parcel's coverage slot (and its copy) at one written time to 0."""
+    folder = case / time / "lagrangian" / "kinematicCloud"
+    for name in ("tTurb", "coverage"):
+        path = folder / name
+        text = path.read_text()
+        head, body = text[:text.index("}") + 1], text[text.index("}") + 1:]
+        n = len(read_list(path))
+        path.write_text(head + f"\n{n}\n(\n" + "\n".join(["0"] * n) + "\n)\n")
+
+
+def test_restart_keeps_every_coverage(beds, tmp_path):
+    """The serial bed restarted from its middle time ends with every
+    particle's coverage (by origId) within 1e-6 of the uninterrupted run's
+    (the restart rebuilds the DEM's neighbour lists, which sums the contact
+    forces in another order: the trajectories part at round-off and the
+    coverages by 1e-8 in 80 steps); the same restart with the coverages
+    zeroed at the middle ends 1e-3 or more below it, so the coverage comes
+    from the restart files."""
+    from fbald import run as fbald_run
+    serial = beds[0]
+    mid, end = (f"{t:g}" for t in (BED_PARAMS["writeInterval"], BED_PARAMS["endTime"]))
+    runs = {}
+    for label in ("restart", "zeroed"):
+        case = tmp_path / label
+        shutil.copytree(serial, case, ignore=shutil.ignore_patterns(end, "log.*", "postProcessing"))
+        if label == "zeroed":
+            zero_coverage(case, mid)
+        fbald_run.run_case(case, progress=False)
+        assert f"Time = {mid}\n" not in (case / "log.ultrasonicDPMFoam").read_text()
+        runs[label] = case
+
+    def by_id(case):
+        ids = cloud_field(case, end, "origId").astype(int)
+        return dict(zip(ids, cloud_field(case, end, "coverage")))
+
+    ref, restart, zeroed = by_id(serial), by_id(runs["restart"]), by_id(runs["zeroed"])
+    assert sorted(ref) == sorted(restart) and len(ref) == BED_PARAMS["nParticles"]
+    diff = max(abs(restart[k] - ref[k]) for k in ref)
+    lost = min(ref[k] - zeroed[k] for k in ref)
+    print(f"restart: largest coverage difference {diff:.3g}; zeroed restart: "
+          f"smallest shortfall {lost:.3g}; mean coverage {np.mean(list(ref.values())):.4f}")
+    assert diff < 1e-6
+    assert lost > 1e-3
+
+
+def test_restart_of_held_particles_is_exact(shadowed, tmp_path):
+    """The shadowed particles restarted from the middle time (contacts from
+    the restart's collision records, coverage from its files) end with
+    coverages equal, bit for bit, to the uninterrupted run's."""
+    mid, end = (f"{t:g}" for t in (HELD_CELLS["endTime"] / 2, HELD_CELLS["endTime"]))
+    case = tmp_path / "restart"
+    shutil.copytree(shadowed, case, ignore=shutil.ignore_patterns(end, "log.*", "postProcessing"))
+    run_app("ultrasonicDPMFoam", case)
+    assert f"Time = {mid}\n" not in (case / "log.ultrasonicDPMFoam").read_text()
+    a, b = (cloud_field(c, end, "coverage") for c in (shadowed, case))
+    ids = [cloud_field(c, end, "origId") for c in (shadowed, case)]
+    assert np.array_equal(ids[0], ids[1])
+    print("coverages", a, "restarted", b)
+    assert np.array_equal(a, b) and a.max() > 0.5
