@@ -399,3 +399,30 @@ def test_restart_of_held_particles_is_exact(shadowed, tmp_path):
     assert np.array_equal(ids[0], ids[1])
     print("coverages", a, "restarted", b)
     assert np.array_equal(a, b) and a.max() > 0.5
+
+
+def test_coverage_crosses_a_processor_boundary(tmp_path):
+    """One particle shot across the boundary between two ranks through a
+    uniform precursor: it ends on the other rank with the coverage of the
+    free particle, 1 - exp(-t/tau), to 1e-6 (a coverage lost on the way
+    would restart from 0 there)."""
+    from fbald import run as fbald_run
+    case = column(tmp_path / "case", [(0.4e-3, 2e-4, 2e-3)], gravity=False,
+                  coating=held_coating(), **{**HELD_CELLS, "nx": 2})
+    kc = case / "constant" / "kinematicCloudProperties"
+    kc.write_text(kc.read_text().replace("U0              (0 0 0);", "U0              (3 0 0);"))
+    cd = case / "system" / "controlDict"
+    cd.write_text(cd.read_text().replace("maxParticleSpeed 1;", "maxParticleSpeed 10;"))
+    fbald_run.run_case(case, nprocs=2, progress=False)
+    end = f"{HELD_CELLS['endTime']:g}"
+    on_rank = [len(read_list(case / f"processor{k}" / end / "lagrangian" / "kinematicCloud" / "origId"))
+               if (case / f"processor{k}" / end / "lagrangian" / "kinematicCloud" / "origId").exists()
+               else 0 for k in range(2)]
+    h = HELD
+    t0 = tau(h["p_i"], h["T"], h["s0"], h["Ns"], h["scale"])
+    theta = cloud_field(case, end, "coverage")
+    origin = cloud_field(case, end, "origProcId")
+    print(f"parcels per rank at the end {on_rank}, injected on rank {origin}, coverage {theta}, "
+          f"free {1 - math.exp(-HELD_CELLS['endTime'] / t0):.7f}")
+    assert on_rank == [0, 1] and origin[0] == 0
+    assert theta[0] == pytest.approx(1 - math.exp(-HELD_CELLS["endTime"] / t0), abs=1e-6)
