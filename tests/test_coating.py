@@ -426,3 +426,32 @@ def test_coverage_crosses_a_processor_boundary(tmp_path):
           f"free {1 - math.exp(-HELD_CELLS['endTime'] / t0):.7f}")
     assert on_rank == [0, 1] and origin[0] == 0
     assert theta[0] == pytest.approx(1 - math.exp(-HELD_CELLS["endTime"] / t0), abs=1e-6)
+
+
+@pytest.mark.parametrize("entry, value, words", [
+    ("stickingProbability", 2, ["'stickingProbability' = 2", "(0, 1]"]),
+    ("partialPressure", 2000, ["'partialPressure' = 2000", "[0, 1000)"]),
+    ("siteDensityScale", 0, ["'siteDensityScale' = 0", "(0, 1]"]),
+    ("pulses", 0, ["'pulses' = 0", "at least 1"]),
+    ("inletPatches", "(nowhere)", ["'inletPatches'", "names no patch"]),
+])
+def test_bad_entry_is_refused_by_name(tmp_path, entry, value, words):
+    """An entry out of its range stops the solver before the first step
+    with a FatalIOError naming it and the range allowed; nothing is written."""
+    from fbald.foam import FoamError
+    case = column(tmp_path / "case", coating={entry: value}, nx=1, ny=1, endTime=1e-4)
+    with pytest.raises(FoamError) as err:
+        run_app("ultrasonicDPMFoam", case)
+    text = str(err.value)
+    assert "FOAM FATAL IO ERROR" in text and all(w in text for w in words), text
+    assert "Time = " not in (case / "log.ultrasonicDPMFoam").read_text()
+    assert sorted(p.name for p in case.iterdir() if p.name[0].isdigit()) == ["0"]
+
+
+def test_unknown_coating_is_refused(tmp_path):
+    from fbald.foam import FoamError
+    case = column(tmp_path / "case", nx=1, ny=1, endTime=1e-4)
+    (case / "constant" / "coatingProperties").write_text(
+        HEADER.format(cls="dictionary", obj="coatingProperties") + "coating ald;\n")
+    with pytest.raises(FoamError, match=r"Unknown coating ald; allowed: 2\s*\(\s*chemisorption\s+none\s*\)"):
+        run_app("ultrasonicDPMFoam", case)
