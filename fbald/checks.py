@@ -78,6 +78,15 @@ SPECS: dict[str, Spec] = {
     "packingSeed": Spec(int, "", 0),
     "couplingSmoothing": Spec(str, "", allowed=("none", "diffusion")),
     "smoothingBandwidth": Spec(float, "particle diameters", 0, 20, lo_open=True),
+    "coating": Spec(str, "", allowed=("none", "chemisorption")),
+    "precursorPressure": Spec(float, "Pa", 0),
+    "pulseStart": Spec(float, "s", 0),
+    "pulseDuration": pos("s"),
+    "purgeDuration": Spec(float, "s", 0),
+    "pulses": Spec(int, "", 1),
+    "stickingProbability": Spec(float, "", 0, 1, lo_open=True),
+    "siteDensity": Spec(float, "1/m2", 0, 1e20, lo_open=True),
+    "siteDensityScale": Spec(float, "", 0, 1, lo_open=True),
     "deltaT": pos("s"), "endTime": pos("s"), "writeInterval": pos("s"),
 }
 
@@ -123,6 +132,9 @@ def check(p: dict) -> None:
         fail("vibratingHeight", p["vibratingHeight"], f"below Lz = {p['Lz']:g} m")
     if p["dParticle"] >= min(p["Lx"], p["Ly"]):
         fail("dParticle", p["dParticle"], f"below the box's smallest side {min(p['Lx'], p['Ly']):g} m")
+    if p["precursorPressure"] >= p["pGas"]:
+        fail("precursorPressure", p["precursorPressure"],
+             f"below pGas = {p['pGas']:g} Pa (a trace in the carrier)")
     vib = p["amplitude"] > 0
     motion = "dynamicMotionSolverFvMesh" if vib else "staticFvMesh"
     if p["meshMotion"] != motion:

@@ -26,7 +26,10 @@ STATE = Path("system") / "fluidizedState"
 START = ".fbald-start"
 #: What a vibrating case may change from the case whose state it takes
 MAY_DIFFER = {"frequency", "amplitude", "rampCycles", "meshMotion", "deltaT", "endTime",
-              "gasModel", "polytropicIndex", "outletFarField", "writeInterval"}
+              "gasModel", "polytropicIndex", "outletFarField", "writeInterval",
+              # the precursor is a trace: it leaves the gas and the particles as they are
+              "coating", "precursorPressure", "pulseStart", "pulseDuration", "purgeDuration",
+              "pulses", "stickingProbability", "siteDensity", "siteDensityScale"}
 RECORDS = "collisionRecordsPairOrigIdOfOther"
 
 STATE_TEXT = """/*--------------------------------*- C++ -*----------------------------------*\\
