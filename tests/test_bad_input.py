@@ -122,6 +122,22 @@ GENERATOR = [
      ["polytropicIndex", "1.8", "[1, 1.66667]"]),
     ("outlet far field of zero", (A, "outletFarField", "0.0"), [],
      ["outletFarField", "0.0", "(0, inf) m"]),
+    ("unknown coating", (A, "coating", '"ald"'), [], ["coating", "ald", "none, chemisorption"]),
+    ("negative precursor pressure", (A, "precursorPressure", "-1.0"), [],
+     ["precursorPressure", "-1.0", "[0, inf) Pa"]),
+    ("negative pulse start", (A, "pulseStart", "-0.1"), [], ["pulseStart", "-0.1", "[0, inf) s"]),
+    ("zero pulse duration", (A, "pulseDuration", "0.0"), [],
+     ["pulseDuration", "0.0", "(0, inf) s"]),
+    ("negative purge", (A, "purgeDuration", "-1.0"), [], ["purgeDuration", "-1.0", "[0, inf) s"]),
+    ("no pulse", (A, "pulses", "0"), [], ["pulses", "0", "an integer in [1, inf)"]),
+    ("sticking probability above 1", (A, "stickingProbability", "1.5"), [],
+     ["stickingProbability", "1.5", "(0, 1]"]),
+    ("zero site density", (A, "siteDensity", "0.0"), [],
+     ["siteDensity", "0.0", "(0, 1e+20] 1/m2"]),
+    ("site density scale above 1", (A, "siteDensityScale", "2.0"), [],
+     ["siteDensityScale", "2.0", "(0, 1]"]),
+    ("precursor at the bed's pressure", (A, "precursorPressure", "1000.0"), [],
+     ["precursorPressure", "1000.0", "below pGas = 1000 Pa"]),
     ("negative end time", ("fidelity.paper", "endTime", "-0.7"), ["--fidelity", "paper"],
      ["endTime", "-0.7", "(0, inf) s"]),
 ]
@@ -177,6 +193,7 @@ PAIR = "pairHertzMindlinJKRCoeffs"
 WALL = "wallHertzMindlinCoeffs"
 CONTROL = "system/controlDict"
 GAS = "constant/gasProperties"
+COATING = "constant/coatingProperties"
 # (what, parameter to set | (file, block, entry, value or None to remove), words)
 MODELS = [
     ("BC negative amplitude", {"amplitude": -1e-6}, ["amplitude", "-1e-06", "negative"]),
@@ -220,6 +237,11 @@ MODELS = [
     ("gas zero temperature", (GAS, "barotropicCoeffs", "T", "0"), ["'T'", "(0,"]),
     ("gas missing pReference", (GAS, "barotropicCoeffs", "pReference", None),
      ["pReference", "not found"]),
+    ("coating model unknown", (COATING, None, "coating", "ald"),
+     ["Unknown coating ald", "chemisorption", "none"]),
+    ("coating sticking probability 2", {"coating": "chemisorption", "stickingProbability": 2.0},
+     ["'stickingProbability' = 2", "(0, 1]", "range allowed"]),
+    ("coating no pulse", {"coating": "chemisorption", "pulses": 0}, ["'pulses' = 0", "at least 1"]),
 ]
 
 
