@@ -310,21 +310,25 @@ def bed(dest: Path, **coating) -> Path:
 
 @pytest.fixture(scope="module")
 def beds(tmp_path_factory):
-    """The small bed run serially and on 2 ranks (fbald run)."""
+    """The small bed run serially, on 2 ranks and serially with the
+    coupling fields smoothed (fbald run)."""
     from fbald import run as fbald_run
     root = tmp_path_factory.mktemp("bed")
-    serial, parallel = bed(root / "serial"), bed(root / "parallel")
+    serial, parallel, smoothed = (bed(root / name) for name in ("serial", "parallel", "smoothed"))
+    set_parameters(smoothed, couplingSmoothing="diffusion")
     fbald_run.run_case(serial, progress=False)
     fbald_run.run_case(parallel, nprocs=2, progress=False)
-    return serial, parallel
+    fbald_run.run_case(smoothed, progress=False)
+    return {"serial": serial, "2 ranks": parallel, "smoothed": smoothed}
 
 
-@pytest.mark.parametrize("which", ["serial", "2 ranks"])
+@pytest.mark.parametrize("which", ["serial", "2 ranks", "smoothed"])
 def test_precursor_balance_closes_every_step(beds, which):
     """fed = left + taken up + held in the gas at every step to 1e-8 of
     what was fed, while the wall vibrates, the pulse starts and stops and
-    the bed takes up a tenth or more of it."""
-    case = beds[0] if which == "serial" else beds[1]
+    the bed takes up a tenth or more of it; with the coupling smoothing the
+    sink is spread over its kernel and still balances."""
+    case = beds[which]
     rows = balance_rows(case / "log.ultrasonicDPMFoam")
     assert len(rows) == round(BED_PARAMS["endTime"] / BED_PARAMS["deltaT"])
     fed, left, taken, held, start = rows[-1, 1:6]
@@ -359,7 +363,7 @@ def test_restart_keeps_every_coverage(beds, tmp_path):
     zeroed at the middle ends 1e-3 or more below it, so the coverage comes
     from the restart files."""
     from fbald import run as fbald_run
-    serial = beds[0]
+    serial = beds["serial"]
     mid, end = (f"{t:g}" for t in (BED_PARAMS["writeInterval"], BED_PARAMS["endTime"]))
     runs = {}
     for label in ("restart", "zeroed"):
