@@ -263,7 +263,8 @@ void Foam::coatingModels::chemisorption::writeCoverage
     {
         theta[i++] = coverage(p);
     }
-    theta.write();
+    // as the cloud's own fields: nothing where a rank holds no parcel
+    theta.write(cloud.size() > 0);
 }
 
 
