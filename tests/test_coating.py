@@ -459,3 +459,24 @@ def test_unknown_coating_is_refused(tmp_path):
         HEADER.format(cls="dictionary", obj="coatingProperties") + "coating ald;\n")
     with pytest.raises(FoamError, match=r"Unknown coating ald; allowed: 2\s*\(\s*chemisorption\s+none\s*\)"):
         run_app("ultrasonicDPMFoam", case)
+
+
+def test_inlet_follows_the_pulse_schedule(tmp_path):
+    """Two 50 ms pulses from 50 ms with 50 ms purges: the inlet value
+    written at each time is the schedule's (10 Pa inside a pulse, 0
+    before, between and after)."""
+    case = column(tmp_path / "case", nx=1, ny=1, deltaT=1e-3, endTime=0.25, writeInterval=0.01,
+                  coating=dict(partialPressure=10, pulseStart=0.05, pulseDuration=0.05,
+                               purgeDuration=0.05, pulses=2))
+    run_app("ultrasonicDPMFoam", case)
+
+    def schedule(t):
+        s = t - 0.05
+        k = math.floor(s / 0.1) if s >= 0 else -1
+        return 10.0 if 0 <= k < 2 and s - 0.1 * k < 0.05 else 0.0
+
+    for t in (0.04, 0.06, 0.09, 0.12, 0.16, 0.19, 0.22):
+        text = (case / f"{t:g}" / "pPrecursor").read_text()
+        m = re.search(r"inlet\s*\{[^}]*value\s+uniform\s+(" + FLOAT + r")", text)
+        assert m, text[-800:]
+        assert float(m.group(1)) == schedule(t), t
