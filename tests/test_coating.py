@@ -310,24 +310,29 @@ def bed(dest: Path, **coating) -> Path:
 
 @pytest.fixture(scope="module")
 def beds(tmp_path_factory):
-    """The small bed run serially, on 2 ranks and serially with the
-    coupling fields smoothed (fbald run)."""
+    """The small bed run serially, on 2 ranks, serially with the coupling
+    fields smoothed and serially in the barotropic gas (fbald run)."""
     from fbald import run as fbald_run
     root = tmp_path_factory.mktemp("bed")
-    serial, parallel, smoothed = (bed(root / name) for name in ("serial", "parallel", "smoothed"))
+    names = ("serial", "parallel", "smoothed", "barotropic")
+    serial, parallel, smoothed, barotropic = (bed(root / name) for name in names)
     set_parameters(smoothed, couplingSmoothing="diffusion")
+    set_parameters(barotropic, gasModel="barotropic")
     fbald_run.run_case(serial, progress=False)
     fbald_run.run_case(parallel, nprocs=2, progress=False)
     fbald_run.run_case(smoothed, progress=False)
-    return {"serial": serial, "2 ranks": parallel, "smoothed": smoothed}
+    fbald_run.run_case(barotropic, progress=False)
+    return {"serial": serial, "2 ranks": parallel, "smoothed": smoothed,
+            "barotropic": barotropic}
 
 
-@pytest.mark.parametrize("which", ["serial", "2 ranks", "smoothed"])
+@pytest.mark.parametrize("which", ["serial", "2 ranks", "smoothed", "barotropic"])
 def test_precursor_balance_closes_every_step(beds, which):
     """fed = left + taken up + held in the gas at every step to 1e-8 of
     what was fed, while the wall vibrates, the pulse starts and stops and
     the bed takes up a tenth or more of it; with the coupling smoothing the
-    sink is spread over its kernel and still balances."""
+    sink is spread over its kernel and still balances; in the barotropic
+    gas the volume flux carries the partial pressure as well."""
     case = beds[which]
     rows = balance_rows(case / "log.ultrasonicDPMFoam")
     assert len(rows) == round(BED_PARAMS["endTime"] / BED_PARAMS["deltaT"])
