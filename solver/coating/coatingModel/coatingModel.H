@@ -28,8 +28,8 @@ Description
     once per fluid step, after the gas.
 
     The coverage lives in the parcel's tTurb slot: the turbulent-dispersion
-    time that only a dispersion model reads (the Cartesian DEM sub-cycles,
-    which the bed runs, refuse one). The slot is part of the parcel's
+    time that only a dispersion model reads (the bed selects none, as its
+    Cartesian DEM sub-cycles need). The slot is part of the parcel's
     stream and of its written fields, so the coverage crosses processor
     boundaries and survives restarts with the parcel, bit for bit; the
     models refuse a cloud with a dispersion model. The models also write a
