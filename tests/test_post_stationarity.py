@@ -3,8 +3,9 @@
 """fbald.post.stationarity on signals whose answer is known from the
 statistics of the test itself: white noise (its batch means independent and
 normal, so the t-test's false-alarm rate is exactly 5 %), a linear drift of
-many standard errors, and an exponential relaxation whose tail falls below
-the noise after a known number of time constants."""
+many standard errors, and exponential relaxations whose tail falls below
+the noise after a known number of time constants, one of them over within
+the first tenth of the window."""
 import math
 
 import numpy as np
@@ -56,6 +57,23 @@ def test_relaxation_is_steady_once_its_tail_is_below_the_noise():
         assert since is not None and 2 * tau < since < 8 * tau, (seed, since / tau)
 
 
+def test_a_transient_inside_the_first_tenth_is_seen():
+    """y = 20 exp(-t/tau) + unit noise with tau = T/50 and T/100, 2000
+    samples: the transient is over within the first tenth of the window
+    (the start-up test's head), where it moves one batch mean only; judged
+    against the noise of the steady tail it is 50-100 standard errors, so
+    the signal is steady only once the window starts past it: 2-8 tau, the
+    first of the 20 starts after 2 tau (T/25.3 apart) included."""
+    n = 2000
+    t = np.linspace(0, T, n)
+    for tau in (T / 50, T / 100):
+        for seed in range(5):
+            y = 20 * np.exp(-t / tau) + noise(seed, n)
+            assert not st.check(t, y).steady
+            since = st.steady_since(t, y)
+            assert since is not None and 2 * tau < since < 8 * tau, (tau, seed, since / tau)
+
+
 def test_steady_signal_is_steady_from_the_start_and_drift_never():
     t = np.linspace(0, T, N)
     y = noise(7)
@@ -71,10 +89,10 @@ def test_too_short_a_signal_is_refused():
 
 
 def test_case_judges_the_span_before_the_wall():
-    """fbald.post.case takes the span before the wall starts: a signal that
-    relaxes and is steady before t0 but oscillates with a growing amplitude
-    afterwards is steady from within that span; with a still wall the whole
-    run counts, and the growth makes it unsteady."""
+    """The fluidization a vibrating case starts from is judged on the span
+    before the wall starts: a signal that relaxes and is steady before t0
+    but grows afterwards is steady from within that span; with a still wall
+    the whole run counts, and the growth makes it unsteady."""
     from fbald.post.case import steady_before_wall
     t = np.linspace(0, 2 * T, 2 * N)
     y = 20 * np.exp(-t / 0.05) + noise(3, 2 * N) + np.where(t > T, 50 * (t - T), 0.0)

@@ -70,6 +70,7 @@ Usage
 #include "couplingSmoothing.H"
 #include "gasCompressibility.H"
 #include "coatingModel.H"
+#include "boundedEntry.H"
 
 // Upstream's createFields.H names the cloud type through this macro: the
 // colliding cloud with Cartesian DEM sub-cycles (cartesianSubCycles)
@@ -169,8 +170,7 @@ int main(int argc, char *argv[])
         // Upstream's order: the parcels tracked through the moving mesh
         if (!frozenMeshTracking)
         {
-            Info<< "Evolving " << kinematicCloud.name() << endl;
-            kinematicCloud.evolve();
+            #include "evolveCloud.H"
         }
         #include "cloudHealthGuard.H"
 
@@ -181,10 +181,7 @@ int main(int argc, char *argv[])
         {
             #include "UcEqn.H"
 
-            while (pimple.correct())
-            {
-                #include "pEqn.H"
-            }
+            #include "pressureCorrectors.H"
 
             #include "correctTurbulence.H"
         }
