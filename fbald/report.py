@@ -13,10 +13,12 @@ import math
 import time
 from pathlib import Path
 
+import numpy as np
+
 from . import results, scene, tables
 from .post import claims, figures, tradeoff
 from .parameters import read_parameters
-from .post.case import CaseAnalysis, analyse
+from .post.case import CaseAnalysis, analyse, vibrating
 from .post.readers import ReadError
 
 #: The paper's bed and times (fbald/data/paper.toml)
@@ -192,6 +194,146 @@ def speed_error_blocks(out: Path, results: Path = tables.DATA) -> list:
     return bl
 
 
+ALD_HEAD = ["case", "f (kHz)", "A (µm)", "seed", "site scale c", "fed (kg)",
+            "utilization (run)", "utilization per pulse", "in gas at end / fed",
+            "largest p_out/p_in", "mean θ",
+            "5th percentile θ", "CV of θ", "surface hidden by contacts",
+            "pulse to 99 % of 5th percentile, run (s)", "physical pulse (s)", "from"]
+
+
+def _has_ald(a: CaseAnalysis) -> bool:
+    return "ald_pulses" in a.values
+
+
+def ald_table(cases: list[CaseAnalysis]) -> list[list[str]]:
+    """One row per case with the coating on: base first (fbald.post.coating)."""
+    rows = []
+    for a in sorted((a for a in cases if _has_ald(a)), key=lambda a: vibrating(a.params)):
+        p, v = a.params, a.values
+        fed, held = v.get("ald_fed"), v.get("ald_held")
+        pulses = " / ".join(_fmt(u) + ("" if ok else " (partial)") for u, ok in
+                            zip(v.get("ald_pulse_utilization", []),
+                                v.get("ald_pulse_complete", [])))
+        if v.get("ald_t99_p5") is None:
+            how = "no coverage to fit"
+        elif v.get("ald_t99_extrapolated"):
+            how = f"extrapolated: 1 - exp(-t/τ), τ = {_fmt(v.get('ald_tau_p5'))} s"
+        else:
+            how = "reached in the run"
+        rows.append([a.name, f"{float(p['frequency'])/1e3:g}" if vibrating(p) else "-",
+                     f"{float(p['amplitude'])*1e6:g}", str(p.get("packingSeed", "-")),
+                     _fmt(v.get("ald_site_density_scale")), _fmt(fed),
+                     _fmt(v.get("ald_utilization")), pulses or "-",
+                     _fmt(held / fed) if fed and held is not None else "-",
+                     _fmt(v.get("ald_breakthrough_max")),
+                     _fmt(v.get("ald_mean")), _fmt(v.get("ald_p5")), _fmt(v.get("ald_cv")),
+                     _fmt(v.get("ald_hidden")), _fmt(v.get("ald_t99_p5")),
+                     _fmt(v.get("ald_t99_p5_physical")), how])
+    return rows
+
+
+def _over_seeds(members: list[CaseAnalysis], key: str) -> tuple[float, float, int]:
+    """(mean over the seeds, its standard error or NaN for one seed, count)."""
+    vals = np.array([m.values.get(key) for m in members
+                     if m.values.get(key) is not None], dtype=float)
+    vals = vals[np.isfinite(vals)]
+    if not len(vals):
+        return math.nan, math.nan, 0
+    se = float(vals.std(ddof=1) / math.sqrt(len(vals))) if len(vals) > 1 else math.nan
+    return float(vals.mean()), se, len(vals)
+
+
+def _ratio(num: tuple, den: tuple) -> tuple[float, float]:
+    r = num[0] / den[0] if den[0] else math.nan
+    if num[2] > 1 and den[2] > 1:
+        return r, abs(r) * math.hypot(num[1] / num[0], den[1] / den[0])
+    return r, math.nan
+
+
+def ald_verdicts(cases: list[CaseAnalysis]) -> list[str]:
+    """Per vibrating case against base: the utilization ratio and how
+    many times shorter its 5th percentile's pulse to 99 % is, with the
+    seeds' uncertainty (2 seeds or more on both sides)."""
+    groups = {k: [m for m in g if _has_ald(m)] for k, g in claims.seed_groups(cases).items()}
+    groups = {k: g for k, g in groups.items() if g}
+    still = [k for k, g in groups.items() if not vibrating(g[0].params)]
+    if not still:
+        return ["No case without vibration ran with the coating: nothing to compare against."]
+    base = "base" if "base" in still else still[0]
+    b = groups[base]
+    bu, bt = _over_seeds(b, "ald_utilization"), _over_seeds(b, "ald_t99_p5_physical")
+    out = []
+    for name, g in groups.items():
+        if name in still:
+            continue
+        ru, su = _ratio(_over_seeds(g, "ald_utilization"), bu)
+        rt, st = _ratio(bt, _over_seeds(g, "ald_t99_p5_physical"))
+        seeds = math.isfinite(su) or math.isfinite(st)
+
+        def judged(r, sig):
+            if not math.isfinite(r):
+                return None
+            if r == 1 or (math.isfinite(sig) and abs(r - 1) <= 2 * sig):
+                return 0
+            return 1 if r > 1 else -1
+        ju, jt = judged(ru, su), judged(rt, st)
+        if ju == 1 and jt == 1:
+            verdict = "supports the paper's claim (more precursor used, a shorter pulse)"
+        elif ju == -1 and jt == -1:
+            verdict = "contradicts the paper's claim (less precursor used, a longer pulse)"
+        elif 0 in (ju, jt):
+            verdict = ("cannot tell: within 2 sigma of base on one of the two" if seeds
+                       else "no difference on one of the two")
+        elif None in (ju, jt):
+            verdict = "cannot tell: a number is missing"
+        else:
+            verdict = "mixed"
+        pm = lambda r, sig: _fmt(r) + (f" ± {sig:.2g}" if math.isfinite(sig) else "")  # noqa: E731
+        extra = any(m.values.get("ald_t99_extrapolated") for m in g + b)
+        out.append(f"{name} against {base}: utilization {pm(ru, su)} times base's; base's "
+                   f"physical pulse to 99 % of the 5th percentile over this case's "
+                   f"{pm(rt, st)} (above 1: the vibration shortens it)"
+                   + (" (extrapolated)" if extra else "") + "; "
+                   + ("seeds' standard error" if seeds else "one seed: no uncertainty")
+                   + f": {verdict}.")
+    return out
+
+
+ALD_TEXT = ("The precursor's half-reaction (coating chemisorption, doc/physics.md): from the "
+            "solver log's balance lines (utilization = taken up / fed, fed the inlet's net "
+            "flux, per pulse from its start to the next one's) and every written time's "
+            "coverage field (mean, 5th percentile, coefficient of variation over the "
+            "particles, at the last written time). The surface hidden by contacts: each "
+            "particle's pair and wall records, each hiding the cap of the contact radius "
+            "the solver logs, by the model's own formula. The pulse to 99 %: the pulse-on "
+            "time at which the 5th percentile reaches 0.99, extrapolated with a fitted "
+            "1 - exp(-t/τ) where the run ends before; the physical pulse is that over the "
+            "site-density scale c (a run of t stands for a pulse of t/c). Breakthrough: "
+            "the outlet's area-averaged partial pressure (the precursorOutlet monitor) over "
+            "the inlet's, a vibrating case's averaged over each period (its wall pumps the "
+            "gas out of the outlet and back many times the mean flow).")
+
+
+def ald_blocks(cases: list[CaseAnalysis], out: Path) -> list:
+    """The ALD section, or nothing where no case ran with the coating."""
+    if not any(_has_ald(a) for a in cases):
+        return []
+    ald = [a for a in cases if _has_ald(a)]
+    bl = [("h2", "ALD: precursor and coverage"), ("p", ALD_TEXT),
+          ("table", ALD_HEAD, ald_table(cases))]
+    bl += [("p", "Verdict: " + line) for line in ald_verdicts(cases)]
+    for name, caption, make in (
+            ("ald_breakthrough.png", "Breakthrough: outlet over inlet partial pressure",
+             figures.ald_breakthrough),
+            ("ald_coverage.png", "Coverage percentiles against time",
+             figures.ald_coverage)):
+        fig = make(ald)
+        fig.savefig(out / name, dpi=110)
+        figures.plt.close(fig)
+        bl += [("h3", caption), ("img", name, caption)]
+    return bl
+
+
 def blocks(cases: list[CaseAnalysis], figs: list[tuple[str, str]], seconds: float,
            extra: list | None = None) -> list:
     out = [("h1", "fbald report: ultrasonic-vibration-assisted fluidized bed"),
@@ -281,7 +423,8 @@ def write_report(case_dirs, out, progress=print) -> Path:
             cases.append(a)
     progress(f"fbald report: figures -> {out}")
     figs = figures.write_all(cases, out)
-    bl = blocks(cases, figs, time.perf_counter() - t0, speed_error_blocks(out))
+    bl = blocks(cases, figs, time.perf_counter() - t0,
+                ald_blocks(cases, out) + speed_error_blocks(out))
     (out / "report.md").write_text(markdown(bl))
     (out / "claims.md").write_text(markdown([("table", CLAIMS_HEAD, claims_table(cases))]))
     (out / "report.html").write_text(html_page(bl))

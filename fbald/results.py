@@ -7,7 +7,9 @@ dumps: per case its parameters, the monitors' series as the report reads
 them (postProcessing/{pressureDrop,bedHeight,cloudStatistics}, gzipped),
 and its analysis (fbald.post.case: the numbers of every written cloud time,
 the window, the distributions, the profiles, the gas of the lowest part of
-the column and the phase-resolved energy, as CSV and JSON); then the report
+the column and the phase-resolved energy; with the coating on, the
+precursor's per-step totals, the per-pulse balance and the coverage
+statistics per written time, not the coverage fields; as CSV and JSON); then the report
 of those copies. ``load`` turns a saved case back into a CaseAnalysis, so
 ``fbald report`` shows the committed results from a fresh clone, and
 ``sources`` picks, case by case, a case's own results or the saved copy.
@@ -33,7 +35,8 @@ MONITORS = (("pressureDrop", "fieldValueDelta.dat"), ("bedHeight", "fieldExtents
 ANALYSIS = "analysis.json"
 #: The tables of a CaseAnalysis kept, and their files
 TABLES = {"series": "series.csv", "cn_dist": "cn_dist.csv", "size_dist": "size_dist.csv",
-          "profiles": "profiles.csv", "phase": "phase.csv", "gas": "gas.csv.gz"}
+          "profiles": "profiles.csv", "phase": "phase.csv", "gas": "gas.csv.gz",
+          "coverage": "coverage.csv", "pulses": "pulses.csv", "precursor": "precursor.csv.gz"}
 #: From the most faithful down: the saved fidelity a fresh clone's report shows
 ORDER = ("paper", "study", "quick", "smoke")
 _FIDELITY = re.compile(r"templates/library\.toml: case \S+, fidelity (\w+)\.")
@@ -91,10 +94,13 @@ def save_case(a, case: Path, dest: Path) -> Path:
         # the figures show the lower part of the column only
         gas = gas[gas["z"] <= 2 * float(a.params["vibratingHeight"])]
     tables = {"series": a.series, "cn_dist": a.cn_dist, "size_dist": a.size_dist,
-              "profiles": a.profiles, "phase": a.phase, "gas": gas}
+              "profiles": a.profiles, "phase": a.phase, "gas": gas, "coverage": a.coverage,
+              "pulses": a.pulses, "precursor": a.precursor}
     for key, frame in tables.items():
         if frame is not None:
-            frame.to_csv(dest / TABLES[key], index=False, float_format="%.7g",
+            # the precursor's totals are differenced for the breakthrough: all their digits
+            frame.to_csv(dest / TABLES[key], index=False,
+                         float_format="%.10g" if key == "precursor" else "%.7g",
                          **({"compression": {"method": "gzip", "mtime": 0}}
                             if TABLES[key].endswith(".gz") else {}))
     meta = {"name": a.name, "time": a.time, "criterion": a.criterion, "values": a.values,

@@ -50,6 +50,9 @@ class CaseAnalysis:
     phase: pd.DataFrame | None = None           # x, z, E_phase, E_total, E_random (probes)
     series: pd.DataFrame | None = None          # per written cloud time: time, mean_cn, ...
     snapshots: list = field(default_factory=list)  # (time, cn, sizes, profile) per cloud time
+    precursor: pd.DataFrame | None = None       # per step: time, fed, left, taken, held (kg)
+    pulses: pd.DataFrame | None = None          # per pulse: fed, taken, utilization...
+    coverage: pd.DataFrame | None = None        # per written time: coverage statistics
     window: Window | None = None                # the statistics window (fbald.post.window)
     fluidization: Window | None = None          # a still case's span before t0, judged
     window_times: list = field(default_factory=list)  # cloud times in the window
@@ -375,4 +378,8 @@ def analyse(case: Path | str, history: bool = True) -> CaseAnalysis:
     load_phase_energy(case, p, a)
     load_gas(case, p, a)
     load_profiles(p, a)
+    if p.get("coating", "none") != "none":
+        from .coating import analyse_case
+        if not analyse_case(case, a):
+            a.notes.append("coating on, but the solver log holds no chemisorption")
     return a

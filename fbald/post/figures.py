@@ -394,3 +394,58 @@ def speed_error(rows: list[dict], path, title: str):
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def ald_breakthrough(cases):
+    """The outlet's precursor partial pressure over the inlet's against
+    time (fbald.post.coating.breakthrough), the pulses shaded."""
+    from .coating import Schedule, case_breakthrough
+
+    fig, ax = plt.subplots(figsize=(8, 4.2))
+    shaded = False
+    for a in cases:
+        sched = Schedule.from_values(a.values)
+        if a.precursor is None or sched is None:
+            continue
+        b = case_breakthrough(a)
+        ax.plot(b["time"], b["breakthrough"], lw=0.9, label=_label(a))
+        if not shaded:
+            for s, e in sched.windows(float(a.precursor["time"].iloc[-1])):
+                ax.axvspan(s, min(e, s + sched.duration), color="0.9", zorder=0)
+            shaded = True
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("p_out / p_in")
+    ax.set_title("breakthrough at the outlet, a vibrating case's over each period "
+                 "(shaded: pulses)", fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def ald_coverage(cases):
+    """The coverage over the particles against time: mean (solid), 5th
+    percentile (dashed), 95th (dotted), the pulses shaded."""
+    from .coating import Schedule
+
+    fig, ax = plt.subplots(figsize=(8, 4.2))
+    shaded = False
+    for a in cases:
+        c = a.coverage
+        if c is None or c.empty:
+            continue
+        line, = ax.plot(c["time"], c["mean"], lw=1.0, marker=".", label=f"{_label(a)}: mean")
+        ax.plot(c["time"], c["p5"], ls="--", lw=1.0, color=line.get_color(),
+                label=f"{a.name}: 5th percentile")
+        ax.plot(c["time"], c["p95"], ls=":", lw=1.0, color=line.get_color())
+        sched = Schedule.from_values(a.values)
+        if sched is not None and not shaded:
+            for s, e in sched.windows(float(c["time"].iloc[-1])):
+                ax.axvspan(s, min(e, s + sched.duration), color="0.9", zorder=0)
+            shaded = True
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("coverage θ")
+    ax.set_title("coverage over the particles at the written times (dotted: 95th "
+                 "percentile; shaded: pulses)", fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
