@@ -182,6 +182,38 @@ def test_breakthrough_averages_a_vibration_period():
     assert coating.breakthrough(bal.drop(columns="p_out"), SCHED).empty
 
 
+# ------------------------------------------------------------ the verdict
+
+def _ald_case(name, seed, amplitude, utilization, t99):
+    from fbald.post.case import CaseAnalysis
+    a = CaseAnalysis(name, {"packingSeed": seed, "amplitude": amplitude, "frequency": 20e3})
+    a.values = {**SCHED.as_values(), "ald_utilization": utilization, "ald_t99_p5_physical": t99,
+                "ald_t99_extrapolated": False}
+    return a
+
+
+def test_verdict_ratios_and_their_seed_uncertainty():
+    """Two seeds a side: utilization 0.20, 0.22 (base) and 0.30, 0.32;
+    pulses 10, 12 s and 5, 5.5 s. Ratios of the seed means, 0.31/0.21 and
+    11/5.25, each with the seeds' standard errors (0.01 and 0.01; 1 and
+    0.25) combined in quadrature; one seed a side: no uncertainty."""
+    from fbald.report import ald_verdicts
+    cases = [_ald_case("base", 1, 0, 0.20, 10.0), _ald_case("base_seed2", 2, 0, 0.22, 12.0),
+             _ald_case("vib", 1, 20e-6, 0.30, 5.0), _ald_case("vib_seed2", 2, 20e-6, 0.32, 5.5)]
+    (line,) = ald_verdicts(cases)
+    ru, rt = 0.31 / 0.21, 11 / 5.25
+    su = ru * math.hypot(0.01 / 0.31, 0.01 / 0.21)
+    st = rt * math.hypot(1 / 11, 0.25 / 5.25)
+    assert line.startswith("vib against base:")
+    assert f"{ru:.3g} ± {su:.2g}" in line and f"{rt:.3g} ± {st:.2g}" in line
+    assert "seeds' standard error" in line and "supports the paper's claim" in line
+    (one,) = ald_verdicts([cases[0], cases[2]])
+    assert "one seed: no uncertainty" in one and "±" not in one
+    # a vibrating case that uses less and needs longer contradicts it
+    (worse,) = ald_verdicts([cases[0], _ald_case("vib", 1, 20e-6, 0.1, 20.0)])
+    assert "contradicts" in worse
+
+
 # ------------------------------------------------------------ a tiny run
 
 FLOAT = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
