@@ -290,6 +290,12 @@ def ald_verdicts(cases: list[CaseAnalysis]) -> list[str]:
             verdict = "mixed"
         pm = lambda r, sig: _fmt(r) + (f" ± {sig:.2g}" if math.isfinite(sig) else "")  # noqa: E731
         extra = any(m.values.get("ald_t99_extrapolated") for m in g + b)
+        ends = {m.name: (m.values.get("ald_span") or [math.nan] * 2)[1] for m in g + b}
+        step = float(g[0].params.get("deltaT", 0))
+        if max(ends.values()) - min(ends.values()) > step:
+            # the utilizations of the run are over different spans
+            verdict += ("; the runs end at different times ("
+                        + ", ".join(f"{k} {v:.4g} s" for k, v in ends.items()) + ")")
         out.append(f"{name} against {base}: utilization {pm(ru, su)} times base's; base's "
                    f"physical pulse to 99 % of the 5th percentile over this case's "
                    f"{pm(rt, st)} (above 1: the vibration shortens it)"

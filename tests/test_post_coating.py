@@ -140,6 +140,11 @@ def test_utilization_per_pulse_from_a_known_balance():
     assert u["complete"].tolist() == [True, True]
     v = coating.summary(None, u, bal, sched)
     assert v["ald_utilization"] == pytest.approx(1.05e-3 / 3e-3, rel=1e-9)
+    # a run that ends inside the second pulse (at 5 ms): that pulse is partial
+    cut = coating.pulse_utilization(coating.balance_table(_log(rows[:50])), sched)
+    assert cut["complete"].tolist() == [True, False]
+    # its steps ending at 4.0, 4.1, ..., 5.0 ms, 11 of 0.05e-3
+    assert cut["fed"].iloc[1] == pytest.approx(0.55e-3, rel=1e-9)
 
 
 def test_a_resumed_log_carries_its_totals_on():
@@ -211,7 +216,12 @@ def test_verdict_ratios_and_their_seed_uncertainty():
     assert "one seed: no uncertainty" in one and "±" not in one
     # a vibrating case that uses less and needs longer contradicts it
     (worse,) = ald_verdicts([cases[0], _ald_case("vib", 1, 20e-6, 0.1, 20.0)])
-    assert "contradicts" in worse
+    assert "contradicts" in worse and "different times" not in worse
+    # runs of different lengths: said
+    short = _ald_case("vib", 1, 20e-6, 0.30, 5.0)
+    cases[0].values["ald_span"], short.values["ald_span"] = [0, 2e-3], [1e-3, 1.25e-3]
+    (line,) = ald_verdicts([cases[0], short])
+    assert "the runs end at different times (vib 0.00125 s, base 0.002 s)" in line
 
 
 # ------------------------------------------------------------ a tiny run

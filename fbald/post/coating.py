@@ -292,8 +292,10 @@ def pulse_utilization(balance: pd.DataFrame, schedule: Schedule) -> pd.DataFrame
         b = balance[["fed", "left", "taken", "held"]].to_numpy()[-1] if e >= last \
             else _before(balance, e)
         d = b - a
-        # a log that starts after the pulse's first step misses some of it
-        complete = first <= s + dt * (1 + 1e-9) and e <= last * (1 + 1e-12)
+        # a log that starts after the pulse's first step misses some of it,
+        # a run that ends inside the pulse the rest
+        complete = (first <= s + dt * (1 + 1e-9)
+                    and max(e, s + schedule.duration) <= last * (1 + 1e-12))
         rows.append({"pulse": k + 1, "start": s, "end": min(e, last), "fed": d[0],
                      "left": d[1], "taken": d[2], "held_end": b[3],
                      "utilization": d[2] / d[0] if d[0] > 0 else math.nan,
@@ -371,6 +373,7 @@ def summary(coverage: pd.DataFrame | None, pulses: pd.DataFrame | None,
         v["ald_left"], v["ald_held"] = float(last["left"]), float(last["held"])
         v["ald_utilization"] = (float(last["taken"] / last["fed"]) if last["fed"] > 0
                                 else math.nan)
+        v["ald_span"] = [float(balance["time"].iloc[0]), float(last["time"])]
     if pulses is not None and not pulses.empty:
         v["ald_pulse_utilization"] = [float(u) for u in pulses["utilization"]]
         v["ald_pulse_complete"] = [bool(c) for c in pulses["complete"]]
