@@ -32,8 +32,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-from wall_motion_cost import DT, RESULTS, clean, make_case, step_costs  # noqa: E402
-from fbald.foam import run_app  # noqa: E402
+from wall_motion_cost import DT, RESULTS, make_case, runs_in_turn  # noqa: E402
 
 VIBRATING = dict(meshMotion="dynamicMotionSolverFvMesh", amplitude=20e-6)
 STATIC = dict(meshMotion="staticFvMesh", amplitude=20e-6)
@@ -53,17 +52,10 @@ def main() -> None:
     configs = {f"{mesh}, {gas}": {**motion, **over}
                for mesh, motion in (("vibrating", VIBRATING), ("static", STATIC))
                for gas, over in GASES.items()}
-    runs = {name: [] for name in configs}
     with tempfile.TemporaryDirectory(prefix="gas_model_cost_") as tmp:
         cases = {name: make_case(Path(tmp), name, args.steps, params, {}, args.particles)
                  for name, params in configs.items()}
-        for k in range(args.repeats):
-            for name, case in cases.items():
-                clean(case)
-                log = run_app("ultrasonicDPMFoam", case, log=f"log.run{k}")
-                runs[name].append(step_costs(log))
-                print(f"{name} run {k + 1}/{args.repeats}: {runs[name][-1]['per_step']:.4f} s/step",
-                      flush=True)
+        runs = runs_in_turn(cases, args.repeats)
 
     rows = []
     for name in configs:

@@ -84,9 +84,8 @@ def window_statistics(folder: Path, start: float) -> dict:
         out["dp_window_steady"] = -1
     sep = separation_overlap_of(p)
     snaps = {k: [] for k in STATS[1:]}
-    for time in readers.cloud_times(folder):
-        if not start - 1e-12 <= float(time) <= end:
-            continue
+    times = [t for t in readers.cloud_times(folder) if start - 1e-12 <= float(t) <= end]
+    for time in times:
         cl, snap = cloud_snapshot(folder, time, sep)
         cn, sizes = snap["cn"], snap["sizes"]
         snaps["bed_height"].append(2 * float(np.median(cl.particles["z"])))
@@ -98,9 +97,9 @@ def window_statistics(folder: Path, start: float) -> dict:
         out[k] = float(v.mean()) if len(v) else math.nan
         out[f"se_{k}"] = float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else math.nan
     out["snapshots"] = len(snaps["mean_cn"])
-    ts = [float(x) for x in readers.cloud_times(folder) if start - 1e-12 <= float(x) <= end]
     try:
-        out["cn_window_steady"] = int(stationarity.check(ts, snaps["mean_cn"], 5).steady)
+        out["cn_window_steady"] = int(stationarity.check([float(t) for t in times],
+                                                         snaps["mean_cn"], 5).steady)
     except ValueError:
         out["cn_window_steady"] = -1
     return out

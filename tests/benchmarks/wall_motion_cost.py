@@ -130,6 +130,21 @@ def step_costs(log: Path) -> dict:
     }
 
 
+def runs_in_turn(cases: dict[str, Path], repeats: int) -> dict[str, list[dict]]:
+    """Run each case ``repeats`` times, the cases taking turns so that a slow
+    spell of the shared machine falls on all of them; each run's
+    step_costs."""
+    runs = {name: [] for name in cases}
+    for k in range(repeats):
+        for name, case in cases.items():
+            clean(case)
+            log = run_app("ultrasonicDPMFoam", case, log=f"log.run{k}")
+            runs[name].append(step_costs(log))
+            print(f"{name} run {k + 1}/{repeats}: {runs[name][-1]['per_step']:.4f} s/step",
+                  flush=True)
+    return runs
+
+
 def perf_shares(case: Path) -> dict | None:
     if shutil.which("perf") is None:
         return None
@@ -174,13 +189,7 @@ def main() -> None:
                    if args.frozen_only is False or "movingMesh" not in k}
         cases = {name: make_case(root, name, args.steps, *conf, args.particles)
                  for name, conf in configs.items()}
-        runs = {name: [] for name in cases}
-        for k in range(args.repeats):
-            for name, case in cases.items():
-                clean(case)
-                log = run_app("ultrasonicDPMFoam", case, log=f"log.run{k}")
-                runs[name].append(step_costs(log))
-                print(f"{name} run {k}: {runs[name][-1]}", flush=True)
+        runs = runs_in_turn(cases, args.repeats)
         for name in cases:
             r = runs[name]
             rows.append({
