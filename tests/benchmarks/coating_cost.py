@@ -5,8 +5,9 @@
 coverage (coating chemisorption) against the same run without them.
 
 Method
-    The base template at smoke size (3 x 0.4 x 20 mm, 15 x 2 x 100 cells,
-    1000 particles, the library's contact models and engine), 20 kHz,
+    The base template on the study's mesh (3 x 0.4 x 20 mm, 15 x 2 x 100
+    cells) with 1000, 4000 and 8000 particles (the smoke, quick and study
+    counts; the library's contact models and engine), 20 kHz,
     deltaT = 5e-6 s, the vibration on from t = 0 at A = 20 um, without
     constant/coatingProperties and with coating chemisorption (a pulse of
     10 Pa over the whole run, the JKR contact caps). The runs take turns,
@@ -16,7 +17,7 @@ Method
     its ratio to the run without coating.
 
 Usage
-    python tests/benchmarks/coating_cost.py [--steps N] [--repeats N] [--particles N]
+    python tests/benchmarks/coating_cost.py [--steps N] [--repeats N] [--particles N ...]
 Writes tests/benchmarks/results/coating_cost.csv and coating_cost.md.
 """
 from __future__ import annotations
@@ -45,31 +46,33 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--particles", type=int, default=1000)
+    ap.add_argument("--particles", type=int, nargs="+", default=[1000, 4000, 8000])
     args = ap.parse_args()
-    if args.steps < 10 or args.repeats < 1:
-        ap.error("--steps must be at least 10 and --repeats at least 1")
+    if args.steps < 10 or args.repeats < 1 or min(args.particles) < 1:
+        ap.error("--steps must be at least 10, --repeats and --particles at least 1")
 
     names = ("no coating", "chemisorption")
-    runs = {name: [] for name in names}
-    with tempfile.TemporaryDirectory(prefix="coating_cost_") as tmp:
-        cases = {name: make_case(Path(tmp), name, args.steps, VIBRATING, {}, args.particles)
-                 for name in names}
-        (cases["chemisorption"] / "constant" / "coatingProperties").write_text(COATING)
-        for k in range(args.repeats):
-            for name, case in cases.items():
-                clean(case)
-                log = run_app("ultrasonicDPMFoam", case, log=f"log.run{k}")
-                runs[name].append(step_costs(log))
-                print(f"{name} run {k + 1}/{args.repeats}: {runs[name][-1]['per_step']:.4f} s/step",
-                      flush=True)
-
-    rows = [{"config": name, "steps": args.steps, "particles": args.particles,
-             "median_step_s": statistics.median(x["per_step"] for x in runs[name]),
-             "runs_step_s": " ".join(f"{x['per_step']:.4f}" for x in runs[name])}
-            for name in names]
-    for r in rows:
-        r["ratio_to_no_coating"] = r["median_step_s"] / rows[0]["median_step_s"]
+    rows = []
+    for n in args.particles:
+        runs = {name: [] for name in names}
+        with tempfile.TemporaryDirectory(prefix="coating_cost_") as tmp:
+            cases = {name: make_case(Path(tmp), name, args.steps, VIBRATING, {}, n)
+                     for name in names}
+            (cases["chemisorption"] / "constant" / "coatingProperties").write_text(COATING)
+            for k in range(args.repeats):
+                for name, case in cases.items():
+                    clean(case)
+                    log = run_app("ultrasonicDPMFoam", case, log=f"log.run{k}")
+                    runs[name].append(step_costs(log))
+                    print(f"{n} particles, {name} run {k + 1}/{args.repeats}: "
+                          f"{runs[name][-1]['per_step']:.4f} s/step", flush=True)
+        size = [{"config": name, "steps": args.steps, "particles": n,
+                 "median_step_s": statistics.median(x["per_step"] for x in runs[name]),
+                 "runs_step_s": " ".join(f"{x['per_step']:.4f}" for x in runs[name])}
+                for name in names]
+        for r in size:
+            r["ratio_to_no_coating"] = r["median_step_s"] / size[0]["median_step_s"]
+        rows += size
 
     RESULTS.mkdir(exist_ok=True)
     with open(RESULTS / "coating_cost.csv", "w", newline="") as f:
@@ -77,14 +80,16 @@ def main() -> None:
         w.writeheader()
         w.writerows(rows)
     lines = ["# Cost per fluid step of the precursor and the coverage (coating_cost.py)", "",
-             f"Base template at smoke size ({args.particles} particles, 3000 cells), 20 kHz / "
+             "Base template on the study's mesh (3 x 0.4 x 20 mm, 15 x 2 x 100 = 3000 cells) "
+             "with the smoke (1000), quick (4000) and study (8000) particle counts, 20 kHz / "
              f"20 um, deltaT {DT:g} s, {args.steps} steps, median of {args.repeats} runs taken "
              "in turn (per run: the mean step after the second; solver ExecutionTime, shared "
              "2-core machine, one small timing).", "",
-             "| config | median s/step | runs | x no coating |", "|---|---|---|---|"]
+             "| particles | config | median s/step | runs | x no coating |",
+             "|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {r['config']} | {r['median_step_s']:.4f} | {r['runs_step_s']} | "
-                     f"{r['ratio_to_no_coating']:.2f} |")
+        lines.append(f"| {r['particles']} | {r['config']} | {r['median_step_s']:.4f} | "
+                     f"{r['runs_step_s']} | {r['ratio_to_no_coating']:.2f} |")
     (RESULTS / "coating_cost.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
