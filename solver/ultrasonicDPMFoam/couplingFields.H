@@ -11,14 +11,7 @@
 // U* the gas velocity it was built with; F and c are smoothed apart, so the
 // total force on the gas is the particles' total F whatever U is.
 
-{
-    volScalarField theta(kinematicCloud.theta());
-    smoothing.smoothen(theta.primitiveFieldRef());
-    alphac = max(1.0 - theta, alphacMin);
-}
-alphac.correctBoundaryConditions();
-alphacf = fvc::interpolate(alphac);
-alphaPhic = alphacf*phic;
+#include "gasVolumeFraction.H"
 
 fvVectorMatrix cloudSU(kinematicCloud.SU(Uc));
 volVectorField cloudVolSUSu
