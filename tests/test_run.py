@@ -113,8 +113,8 @@ def test_interrupt_and_resume(pair):
     a, b = read_cloud(root / "whole", END), read_cloud(cut, END)
     assert len(a["origId"]) == 300 and np.array_equal(a["origId"], b["origId"])
     assert a["partners"] == b["partners"] and any(a["partners"])
-    # The cloud writes 6 significant digits in ASCII, so the resumed run
-    # starts from a state rounded at ~1e-6, which the contacts amplify
+    # The case writes 10 significant digits in ASCII, so the resumed run
+    # starts from a state rounded at ~1e-10, which the contacts can amplify
     # (chaotically, in a few particles). Same particles, same contacts; the
     # velocities agree to 1e-4 of the largest for most particles and on average.
     scale = np.abs(a["U"]).max()

@@ -15,6 +15,10 @@ from the bed's parameters and the integrator, not from earlier output:
   particles' weight less buoyancy over the cross-section;
 - convergence: the error of the steady pressure drop against the 40-step
   run shrinks from 10 to 20 steps, and stays a small fraction of the drop.
+In the test's window (1-2 ms) the bed is not yet steady and the inlet's
+viscous stress carries part of its weight; the two cancel to 0.1 % with the
+unsmoothed coupling, not with the smoothed one (terms measured in
+tests/benchmarks/results/pressure_drop_balance_smoke.md).
 The coordination numbers are not asserted here: from a second packing seed
 their shift with the fluid step has no sign (seed 1: mean CN 0.646, 0.614,
 0.604 at 10, 20, 40 steps; seed 2: 0.592, 0.596, 0.588), while the
