@@ -32,8 +32,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-from wall_motion_cost import DT, RESULTS, clean, make_case, step_costs  # noqa: E402
-from fbald.foam import run_app  # noqa: E402
+from wall_motion_cost import DT, RESULTS, make_case, runs_in_turn  # noqa: E402
 
 VIBRATING = dict(meshMotion="dynamicMotionSolverFvMesh", amplitude=20e-6)
 COATING = """FoamFile { version 2.0; format ascii; class dictionary; object coatingProperties; }
@@ -54,18 +53,12 @@ def main() -> None:
     names = ("no coating", "chemisorption")
     rows = []
     for n in args.particles:
-        runs = {name: [] for name in names}
+        print(f"{n} particles", flush=True)
         with tempfile.TemporaryDirectory(prefix="coating_cost_") as tmp:
             cases = {name: make_case(Path(tmp), name, args.steps, VIBRATING, {}, n)
                      for name in names}
             (cases["chemisorption"] / "constant" / "coatingProperties").write_text(COATING)
-            for k in range(args.repeats):
-                for name, case in cases.items():
-                    clean(case)
-                    log = run_app("ultrasonicDPMFoam", case, log=f"log.run{k}")
-                    runs[name].append(step_costs(log))
-                    print(f"{n} particles, {name} run {k + 1}/{args.repeats}: "
-                          f"{runs[name][-1]['per_step']:.4f} s/step", flush=True)
+            runs = runs_in_turn(cases, args.repeats)
         size = [{"config": name, "steps": args.steps, "particles": n,
                  "median_step_s": statistics.median(x["per_step"] for x in runs[name]),
                  "runs_step_s": " ".join(f"{x['per_step']:.4f}" for x in runs[name])}
@@ -81,7 +74,8 @@ def main() -> None:
         w.writerows(rows)
     lines = ["# Cost per fluid step of the precursor and the coverage (coating_cost.py)", "",
              "Base template on the study's mesh (3 x 0.4 x 20 mm, 15 x 2 x 100 = 3000 cells) "
-             "with the smoke (1000), quick (4000) and study (8000) particle counts, 20 kHz / "
+             f"with {', '.join(str(n) for n in args.particles)} particles (the smoke, quick "
+             "and study counts are 1000, 4000, 8000), 20 kHz / "
              f"20 um, deltaT {DT:g} s, {args.steps} steps, median of {args.repeats} runs taken "
              "in turn (per run: the mean step after the second; solver ExecutionTime, shared "
              "2-core machine, one small timing).", "",
