@@ -34,6 +34,7 @@ import os
 import re
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -47,26 +48,24 @@ from fbald.post.case import analyse  # noqa: E402
 RESULTS = HERE / "results"
 CASES = ("base", "f20kHz_A20um")
 #: (name, what, from a CaseAnalysis: (value, standard error))
-METRICS = (
-    ("dp_over_weight", "Δp / (W/A)", claims._dp_over_weight),
-    ("expansion", "H / H packed", None),
-    ("mean_cn", "mean CN", lambda a: claims._value(a, "mean_cn")),
-    ("p_cn0", "P(CN=0)", lambda a: claims._value(a, "p_cn0")),
-    ("mean_agglomerate", "agglomerate", lambda a: claims._value(a, "mean_agglomerate")),
-)
-
-
 def packed_height(p: dict) -> float:
     """The packed bed's height at solid fraction 0.6 (the paper's packing)."""
     volume = float(p["nParticles"]) * math.pi / 6 * float(p["dParticle"]) ** 3
     return volume / 0.6 / (float(p["Lx"]) * float(p["Ly"]))
 
 
-def metric(a, name: str) -> tuple[float, float]:
-    if name == "expansion":
-        h, se = claims._value(a, "bed_height")
-        return h / packed_height(a.params), se / packed_height(a.params)
-    return dict((m[0], m[2]) for m in METRICS)[name](a)
+def expansion(a) -> tuple[float, float]:
+    h, se = claims._value(a, "bed_height")
+    return h / packed_height(a.params), se / packed_height(a.params)
+
+
+METRICS = (
+    ("dp_over_weight", "Δp / (W/A)", claims._dp_over_weight),
+    ("expansion", "H / H packed", expansion),
+    ("mean_cn", "mean CN", lambda a: claims._value(a, "mean_cn")),
+    ("p_cn0", "P(CN=0)", lambda a: claims._value(a, "p_cn0")),
+    ("mean_agglomerate", "agglomerate", lambda a: claims._value(a, "mean_agglomerate")),
+)
 
 
 def library_with(n: int, path: Path) -> None:
@@ -88,32 +87,32 @@ def fbald(*args: str) -> list[str]:
     return ["fbald", *args]
 
 
+def run_one(case: Path) -> int:
+    """fbald run the case, its output to its log.study_scale; the exit status."""
+    print(f"study_scale: {case.parent.name}/{case.name} started", flush=True)
+    with open(case / "log.study_scale", "w") as log:
+        return subprocess.run(fbald("run", "--quiet", str(case)), stdout=log,
+                              stderr=subprocess.STDOUT).returncode
+
+
 def run_all(cases: list[Path], lanes: int) -> None:
-    """fbald run each case, ``lanes`` at a time; each case's output to its log.study_scale."""
-    running: list[tuple[Path, subprocess.Popen]] = []
-    for case in cases + [None] * lanes:
-        while running and (len(running) >= lanes or case is None):
-            done = [(c, p) for c, p in running if p.poll() is not None]
-            if not done:
-                running[0][1].wait()
-                continue
-            for c, p in done:
-                running.remove((c, p))
-                if p.returncode != 0:
-                    raise SystemExit(f"study_scale: {c} failed, see {c}/log.study_scale")
-                print(f"study_scale: {c.parent.name}/{c.name} done", flush=True)
-        if case is not None:
-            log = open(case / "log.study_scale", "w")
-            running.append((case, subprocess.Popen(fbald("run", "--quiet", str(case)),
-                                                   stdout=log, stderr=subprocess.STDOUT)))
-            print(f"study_scale: {case.parent.name}/{case.name} started", flush=True)
+    """Run the cases, ``lanes`` at a time."""
+    with ThreadPoolExecutor(lanes) as pool:
+        for case, status in zip(cases, pool.map(run_one, cases)):
+            if status != 0:
+                raise SystemExit(f"study_scale: {case} failed, see {case}/log.study_scale")
+            print(f"study_scale: {case.parent.name}/{case.name} done", flush=True)
 
 
 def cpu_seconds(case: Path) -> float:
-    """The solver's last reported ExecutionTime (CPU seconds of its whole run)."""
+    """The solver's CPU seconds over all its starts: ExecutionTime starts
+    again from zero at each resume, so each start's last value counts."""
     log = case / "log.ultrasonicDPMFoam"
-    found = re.findall(r"^ExecutionTime = (\S+) s", log.read_text(errors="replace"), re.M)
-    return float(found[-1]) if found else math.nan
+    t = [float(v) for v in
+         re.findall(r"^ExecutionTime = (\S+) s", log.read_text(errors="replace"), re.M)]
+    if not t:
+        return math.nan
+    return sum(a for a, b in zip(t, t[1:]) if b < a) + t[-1]
 
 
 def main() -> int:
@@ -157,15 +156,15 @@ def main() -> int:
                    "cpu_s": cpu_seconds(folders[n] / c) if n in folders else math.nan,
                    "window_start": a.window.start if a.window is not None and a.window.steady else math.nan,
                    "steady": bool(a.window is not None and a.window.steady)}
-            for name, _, _ in METRICS:
-                row[name], row[name + "_se"] = metric(a, name)
+            for name, _, value in METRICS:
+                row[name], row[name + "_se"] = value(a)
             rows.append(row)
     # the noise floor: the study's two seeds
     spread = {}
     for c in CASES:
         if len(ref[c]) == 2:
-            for name, _, _ in METRICS:
-                spread[c, name] = abs(metric(ref[c][0], name)[0] - metric(ref[c][1], name)[0])
+            for name, _, value in METRICS:
+                spread[c, name] = abs(value(ref[c][0])[0] - value(ref[c][1])[0])
     write(rows, spread)
     return 0
 
