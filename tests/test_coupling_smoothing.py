@@ -11,8 +11,9 @@ References, all independent of the C++:
   that convolution are written here with erf;
 - at a plane wall a zero-flux boundary gives the same kernel plus its mirror
   image (the method of images);
-- the discrete second moment of diffusion on a uniform mesh grows by exactly
-  2 T = b^2 per direction (summation by parts), whatever the cell size;
+- the cell field of that kernel has the second moment b^2 + h^2/6 per
+  direction (the Gaussian's and the two cell boxes' h^2/12 each), computed
+  here from the reference field itself;
 - the integral of the density is conserved (zero-flux boundaries).
 """
 from pathlib import Path
@@ -132,10 +133,10 @@ def kernel(C, centre, h, mirror_x=None):
 
 @pytest.mark.parametrize("per_band", [1, 2, 3, 5])
 def test_one_particle_kernel(tmp_path, per_band):
-    """One particle at the box centre: the total volume and force conserved to
-    1e-12, the kernel's width b within 2 % at every mesh, and the shape the
-    heat kernel's, to within the second-order error of the mesh (2.5 % of
-    the peak at five cells per bandwidth)."""
+    """One particle near the box centre: the total volume and force conserved
+    to 1e-12, and the field the heat kernel's cell field within 2 % of its
+    peak at every mesh from one to five cells per bandwidth, with that
+    field's width within 1 %."""
     cells = int(round(LENGTH / BANDWIDTH * per_band))
     h = LENGTH / cells
     centre_cell = (cells // 2 + 0.5) * h
@@ -148,18 +149,22 @@ def test_one_particle_kernel(tmp_path, per_band):
     assert abs(f1 - f0) < 1e-12 * abs(f0)
     assert abs(np.sum(force[:, 2]) * h**3 - FORCE[2]) < 1e-12 * FORCE[2]
 
-    # Width: second moment about the deposit's cell centre, per direction
+    ref = kernel(C, [centre_cell] * 3, h)
+
+    # Width: second moment about the deposit's cell centre, per direction,
+    # against the reference field's own (b^2 + h^2/6 but for the box's ends)
     w = theta * h**3 / VOLUME
+    w_ref = ref * h**3 / VOLUME
     for d in range(3):
         var = np.sum(w * (C[:, d] - centre_cell) ** 2)
-        assert np.sqrt(var) == pytest.approx(BANDWIDTH, rel=0.02), d
+        var_ref = np.sum(w_ref * (C[:, d] - centre_cell) ** 2)
+        assert var_ref == pytest.approx(BANDWIDTH**2 + h**2 / 6, rel=1e-3)
+        assert np.sqrt(var) == pytest.approx(np.sqrt(var_ref), rel=0.01), d
 
-    ref = kernel(C, [centre_cell] * 3, h)
     err = np.abs(theta - ref).max() / ref.max()
     print(f"cells per bandwidth {per_band}: largest deviation from the heat"
           f" kernel {err:.4f} of its peak")
-    if per_band == 5:
-        assert err < 0.025
+    assert err < 0.02
     # the smoothed volume fraction stays positive (to round-off) and below
     # the deposit's
     assert theta.min() >= -1e-14 * theta.max()
@@ -184,7 +189,8 @@ def test_implicit_integration(tmp_path):
 
 def test_mesh_convergence(tmp_path):
     """The deviation from the heat kernel shrinks with the cells as a
-    second-order scheme's: at least 3x from 1.5 to 5 cells per bandwidth."""
+    fourth-order scheme's ((5/1.5)^4 = 123): at least 30x from 1.5 to 5
+    cells per bandwidth (a second-order one gives 11x)."""
     errs = []
     for per_band in (1.5, 5):
         cells = int(round(LENGTH / BANDWIDTH * per_band))
@@ -194,7 +200,7 @@ def test_mesh_convergence(tmp_path):
         ref = kernel(C, [c] * 3, h)
         errs.append(np.abs(theta - ref).max() / ref.max())
     print(f"deviation at 1.5 and 5 cells per bandwidth: {errs}")
-    assert errs[1] < errs[0] / 3
+    assert errs[1] < errs[0] / 30
 
 
 def test_wall_reflects_kernel(tmp_path):
@@ -210,7 +216,7 @@ def test_wall_reflects_kernel(tmp_path):
     ref = kernel(C, [x, c, c], h, mirror_x=0.0)
     err = np.abs(theta - ref).max() / ref.max()
     print(f"near the wall: largest deviation from the reflected kernel {err:.4f}")
-    assert err < 0.025
+    assert err < 0.02
     # without the image the field at the wall would be about half as large
     free = kernel(C, [x, c, c], h)
     at_wall = C[:, 0] < h
@@ -237,7 +243,6 @@ def test_parallel_equals_serial(tmp_path):
     ({"bandwidth": -1e-4}, "bandwidth"),
     ({"bandwidth": 1e-4, "nSteps": 0}, "nSteps"),
     ({"bandwidth": 1e-4, "integration": "rk4"}, "integration"),
-    ({"bandwidth": 1e-4, "stepFraction": 2}, "stepFraction"),
 ])
 def test_bad_entries(tmp_path, entry, text):
     """An unknown model or an entry out of range stops with FatalIOError

@@ -27,6 +27,8 @@ License
 #include "zeroGradientFvPatchFields.H"
 #include "boundedEntry.H"
 
+#include <cmath>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -51,12 +53,6 @@ Foam::couplingSmoothings::diffusion::diffusion
     bandwidth_(readBounded(coeffs_, "bandwidth", 0, false, 1, true)),
     implicit_(false),
     nSteps_(coeffs_.getOrDefault<label>("nSteps", 8)),
-    stepFraction_
-    (
-        coeffs_.found("stepFraction")
-      ? readBounded(coeffs_, "stepFraction", 0, false, 1, true)
-      : 0.5
-    ),
     solverControls_()
 {
     const word integration
@@ -146,51 +142,126 @@ void Foam::couplingSmoothings::diffusion::integrateExplicit
     GeometricField<Type, fvPatchField, volMesh>& q
 ) const
 {
-    // Forward Euler in the pseudo-time: q_i gains dtau/V_i times the sum of
-    // the face fluxes, so the total changes only by round-off. The step is
-    // stepFraction of the largest step that keeps every new value a
-    // positive mix of old ones, dtau*lambda_i <= 1, lambda_i the sum of the
-    // cell's face coefficients |Sf|/|d| over its volume (walls carry none)
+    // Forward Euler in the pseudo-time, one direction at a time (the
+    // directional parts of the Laplacian commute on a tensor-product mesh,
+    // so the split is exact there). A face carries direction d with the
+    // weight n_d^2 of its unit normal. In 1-D the step dtau = h^2/6 cancels
+    // the scheme's leading error (the discrete kernel's excess kurtosis);
+    // the face's pseudo-time T_f = b^2/2 + h_f^2/12 adds the variance of
+    // the two cell boxes (the deposit and the cell average) that the cell
+    // field of the kernel holds. The steps are n = 6 m/(1 + 1/(120 m)),
+    // m = T_f/h_f^2, rounded, which also matches the boxes' fourth
+    // cumulant, so the cell field is the kernel's to within 2 % of its
+    // peak from one cell per bandwidth. Each step moves dtau_f |Sf| n_d^2
+    // /h_f (q_N - q_P) across a face: the total changes only by round-off,
+    // and at most half of a cell's content leaves it in a step, so the
+    // field stays positive.
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();
     const surfaceScalarField& deltaCoeffs = mesh_.nonOrthDeltaCoeffs();
+    const surfaceVectorField& Sf = mesh_.Sf();
     const surfaceScalarField& magSf = mesh_.magSf();
+    const scalarField& V = mesh_.V();
+    const fvBoundaryMesh& patches = mesh_.boundary();
+    const scalar halfB2(0.5*sqr(bandwidth_));
 
-    scalarField lambda(mesh_.nCells(), Zero);
-    forAll(own, facei)
+    for (direction d = 0; d < vector::nComponents; ++d)
     {
-        const scalar w = magSf[facei]*deltaCoeffs[facei];
-        lambda[own[facei]] += w;
-        lambda[nei[facei]] += w;
-    }
-    forAll(mesh_.boundary(), patchi)
-    {
-        const fvPatch& patch = mesh_.boundary()[patchi];
-        if (patch.coupled())
+        // Face coefficients T_f |Sf| n_d^2/h_f, the face's step count, and
+        // each cell's sum of them (positivity)
+        scalar nMatch = 0;
+        scalarField cellSum(mesh_.nCells(), Zero);
+
+        auto faceCoeff = [&](const vector& S, const scalar magS,
+                             const scalar delta) -> scalar
         {
-            const labelUList& cells = patch.faceCells();
+            const scalar nd2 = sqr(S[d]/magS);
+            const scalar Tf = halfB2 + 1.0/(12*sqr(delta));
+            if (nd2 > 0.5)
+            {
+                const scalar m = Tf*sqr(delta);
+                nMatch = max(nMatch, 6*m/(1 + 1/(120*m)));
+            }
+            return Tf*magS*nd2*delta;
+        };
+
+        scalarField cInternal(own.size());
+        forAll(own, facei)
+        {
+            cInternal[facei] =
+                faceCoeff(Sf[facei], magSf[facei], deltaCoeffs[facei]);
+            cellSum[own[facei]] += cInternal[facei];
+            cellSum[nei[facei]] += cInternal[facei];
+        }
+
+        PtrList<scalarField> cCoupled(patches.size());
+        forAll(patches, patchi)
+        {
+            if (!patches[patchi].coupled())
+            {
+                continue;
+            }
+            const labelUList& cells = patches[patchi].faceCells();
+            cCoupled.set(patchi, new scalarField(cells.size()));
+            scalarField& c = cCoupled[patchi];
             forAll(cells, i)
             {
-                lambda[cells[i]] +=
-                    magSf.boundaryField()[patchi][i]
-                   *deltaCoeffs.boundaryField()[patchi][i];
+                c[i] = faceCoeff
+                (
+                    Sf.boundaryField()[patchi][i],
+                    magSf.boundaryField()[patchi][i],
+                    deltaCoeffs.boundaryField()[patchi][i]
+                );
+                cellSum[cells[i]] += c[i];
             }
         }
-    }
-    lambda /= mesh_.V();
 
-    const scalar T(0.5*sqr(bandwidth_));
-    const label nSteps
-    (
-        max(label(1), label(ceil(T*gMax(lambda)/stepFraction_)))
-    );
-    const dimensionedScalar dtau("dtau", dimArea, T/nSteps);
+        // A direction no face carries (a 2-D mesh's empty one) is skipped
+        reduce(nMatch, maxOp<scalar>());
+        if (nMatch <= 0)
+        {
+            continue;
+        }
+        const scalar outflow = gMax(scalarField(cellSum/V));
+        const label nSteps =
+            max(label(std::round(nMatch)), label(ceil(2*outflow - SMALL)));
+        const scalar perStep = 1.0/max(nSteps, label(1));
 
-    for (label step = 0; step < nSteps; ++step)
-    {
-        q.primitiveFieldRef() += (dtau*fvc::laplacian(q))().primitiveField();
-        q.correctBoundaryConditions();
+        for (label step = 0; step < nSteps; ++step)
+        {
+            q.correctBoundaryConditions();
+            const Field<Type>& qi = q.primitiveField();
+            Field<Type> dq(qi.size(), Zero);
+
+            forAll(own, facei)
+            {
+                const Type flux =
+                    (perStep*cInternal[facei])*(qi[nei[facei]] - qi[own[facei]]);
+                dq[own[facei]] += flux;
+                dq[nei[facei]] -= flux;
+            }
+            forAll(patches, patchi)
+            {
+                if (!cCoupled.set(patchi))
+                {
+                    continue;
+                }
+                const labelUList& cells = patches[patchi].faceCells();
+                const Field<Type> qNbr
+                (
+                    q.boundaryField()[patchi].patchNeighbourField()
+                );
+                const scalarField& c = cCoupled[patchi];
+                forAll(cells, i)
+                {
+                    dq[cells[i]] += (perStep*c[i])*(qNbr[i] - qi[cells[i]]);
+                }
+            }
+
+            q.primitiveFieldRef() += dq/V;
+        }
     }
+    q.correctBoundaryConditions();
 }
 
 

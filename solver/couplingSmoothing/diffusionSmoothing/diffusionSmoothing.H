@@ -32,22 +32,26 @@ Description
     moment grows by exactly b^2 on a uniform mesh, and the shape tends to
     the Gaussian as the cells shrink below b.
 
-    The pseudo-time is covered by explicit (forward Euler) steps, each
-    stepFraction of the largest step that keeps every new value a positive
-    mix of old ones (dtau |Sf|/|d| summed over a cell's faces over its
-    volume <= 1): the total changes only by round-off, the field stays
-    positive, and on the library's meshes (cells larger than b) two or
-    three face sums suffice. implicit is the alternative for meshes much
-    finer than b: nSteps steps, one backward Euler then BDF2, each a
-    symmetric linear solve (second order in the pseudo-time and L-stable;
-    backward Euler alone overshoots a single particle's peak by about
-    15/(8 nSteps) in 3-D, Crank-Nicolson lets the cell-sized jumps ring).
-    BDF2 is not positive by construction: 8 steps kept a single
-    particle's field positive at 1-5 cells per bandwidth in the tests, 4
-    did not. The shape error is that of the mesh; against the heat kernel
-    the largest deviation (explicit) is 1.3 % of the peak at 5 cells per
-    bandwidth, 3.7 % at 3, 9 % at 2, and at one cell per bandwidth no cell
-    field can hold the Gaussian (its second moment is still exact).
+    explicit (the default) covers the pseudo-time with forward Euler steps
+    one direction at a time (a face carries direction d with the weight
+    n_d^2 of its normal; on a tensor-product mesh the split is exact). The
+    step is about h^2/6, which in 1-D cancels the scheme's leading error,
+    and each face's pseudo-time adds h^2/12 for the two cell boxes that
+    the cell field of the kernel holds (the deposit's and the cell
+    average's), so the field is the cell average of the kernel around the
+    deposit's cell: within 1.5 % of its peak at one cell per bandwidth,
+    0.1 % at 2, and its second moment that of the kernel's cell field,
+    b^2 + h^2/6 per direction. At most half of a cell's content leaves it
+    in a step, so the field stays positive, and the total changes only
+    by round-off. implicit is the alternative for meshes much finer than
+    b: nSteps steps, one backward Euler then BDF2, each a symmetric
+    linear solve with the unsplit Laplacian (second order in the
+    pseudo-time and L-stable; backward Euler alone overshoots a single
+    particle's peak by about 15/(8 nSteps) in 3-D, Crank-Nicolson lets the
+    cell-sized jumps ring); its shape error is the mesh's, 1.8 % of the
+    peak at 5 cells per bandwidth. BDF2 is not positive by construction:
+    8 steps kept a single particle's field positive at 1-5 cells per
+    bandwidth in the tests, 4 did not.
 
     The working field is zero-gradient on every boundary, so nothing
     crosses a wall, the distributor or the outlet (the field at a plane
@@ -71,7 +75,6 @@ Usage
     {
         bandwidth   120e-6;     // kernel standard deviation b [m], > 0
         integration explicit;   // explicit | implicit
-        stepFraction 0.5;       // explicit: of the positivity limit, (0, 1]
         nSteps      8;          // implicit: pseudo-time steps, 1..100
         tolerance   1e-14;      // implicit: linear solver tolerance
     }
@@ -114,9 +117,6 @@ class diffusion
         //- Number of implicit pseudo-time steps
         const label nSteps_;
 
-        //- Explicit step as a fraction of the positivity limit
-        const scalar stepFraction_;
-
         //- Linear solver controls of each step
         dictionary solverControls_;
 
@@ -127,7 +127,8 @@ class diffusion
         template<class Type>
         void smoothenField(Field<Type>& density) const;
 
-        //- Advance q over the pseudo-time by explicit steps
+        //- Advance q over the pseudo-time by explicit steps, direction by
+        //  direction
         template<class Type>
         void integrateExplicit
         (
