@@ -185,13 +185,21 @@ void Foam::couplingSmoothings::diffusion::integrateExplicit
             return Tf*magS*nd2*delta;
         };
 
-        scalarField cInternal(own.size());
+        // Only the faces that carry the direction are swept (on a Cartesian
+        // mesh, a third of them)
+        DynamicList<label> faces(own.size());
+        DynamicList<scalar> cInternal(own.size());
         forAll(own, facei)
         {
-            cInternal[facei] =
+            const scalar c =
                 faceCoeff(Sf[facei], magSf[facei], deltaCoeffs[facei]);
-            cellSum[own[facei]] += cInternal[facei];
-            cellSum[nei[facei]] += cInternal[facei];
+            if (c != 0)
+            {
+                faces.append(facei);
+                cInternal.append(c);
+                cellSum[own[facei]] += c;
+                cellSum[nei[facei]] += c;
+            }
         }
 
         PtrList<scalarField> cCoupled(patches.size());
@@ -233,10 +241,11 @@ void Foam::couplingSmoothings::diffusion::integrateExplicit
             const Field<Type>& qi = q.primitiveField();
             Field<Type> dq(qi.size(), Zero);
 
-            forAll(own, facei)
+            forAll(faces, i)
             {
+                const label facei = faces[i];
                 const Type flux =
-                    (perStep*cInternal[facei])*(qi[nei[facei]] - qi[own[facei]]);
+                    (perStep*cInternal[i])*(qi[nei[facei]] - qi[own[facei]]);
                 dq[own[facei]] += flux;
                 dq[nei[facei]] -= flux;
             }
