@@ -1012,7 +1012,58 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
     const CartesianPairModel<CloudType>* fastPairPtr = fastPair_;
 
     const label nParcels = parcels_.size();
-    for (label i = 0; i < nParcels; ++i)
+
+    if (historyTaken_)
+    {
+        // The parcels' values in arrays, one loop of the model over the
+        // list, the forces added to the parcels (zero before: the same
+        // sums in the same order)
+        parcelU_.setSize(nParcels);
+        parcelOmega_.setSize(nParcels);
+        parcelR_.setSize(nParcels);
+        parcelMass_.setSize(nParcels);
+        parcelI_.setSize(nParcels);
+        parcelF_.setSize(nParcels);
+        parcelTorque_.setSize(nParcels);
+        for (label i = 0; i < nParcels; ++i)
+        {
+            const parcelType& p = *parcels_[i];
+            parcelU_[i] = p.U();
+            parcelOmega_[i] = p.omega();
+            parcelR_[i] = 0.5*p.d();
+            parcelMass_[i] = p.mass();
+            parcelI_[i] = p.momentOfInertia();
+        }
+        parcelF_ = Zero;
+        parcelTorque_ = Zero;
+
+        const CartesianParcels<parcelType> arrays
+        {
+            parcels_.cdata(),
+            positions_.cdata(),
+            parcelU_.cdata(),
+            parcelOmega_.cdata(),
+            parcelR_.cdata(),
+            parcelMass_.cdata(),
+            parcelI_.cdata(),
+            parcelF_.data(),
+            parcelTorque_.data()
+        };
+        fastPairPtr->evaluatePairs
+        (
+            arrays, pairStart_, pairNeighbours_, rangeSqr,
+            pairSpring_, pairState_, pairRoot_
+        );
+
+        for (label i = 0; i < nParcels; ++i)
+        {
+            parcelType& p = *parcels_[i];
+            p.f() += parcelF_[i];
+            p.torque() += parcelTorque_[i];
+        }
+    }
+
+    for (label i = 0; !historyTaken_ && i < nParcels; ++i)
     {
         const point& x = positions_[i];
         parcelType& pA = *parcels_[i];
@@ -1022,15 +1073,7 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
             const label j = pairNeighbours_[s];
             if (magSqr(positions_[j] - x) <= rangeSqr)
             {
-                if (historyTaken_)
-                {
-                    fastPairPtr->evaluatePair
-                    (
-                        pA, *parcels_[j], x, positions_[j],
-                        pairSpring_[s], pairState_[s], pairRoot_[s]
-                    );
-                }
-                else if (fastPairPtr)
+                if (fastPairPtr)
                 {
                     fastPairPtr->evaluatePair(pA, *parcels_[j], x, positions_[j]);
                 }

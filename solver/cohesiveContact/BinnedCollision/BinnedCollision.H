@@ -277,6 +277,17 @@ class BinnedCollision
         DynamicList<scalar> pairRoot_;
         bool historyTaken_;
 
+        //- While the history is taken: the parcels' velocities, angular
+        //  velocities, radii, masses and moments of inertia of this
+        //  sub-step, and the pair forces and torques summed
+        DynamicList<vector> parcelU_;
+        DynamicList<vector> parcelOmega_;
+        DynamicList<scalar> parcelR_;
+        DynamicList<scalar> parcelMass_;
+        DynamicList<scalar> parcelI_;
+        DynamicList<vector> parcelF_;
+        DynamicList<vector> parcelTorque_;
+
         //- Parcel ordering of the last build still valid
         bool valid_;
 

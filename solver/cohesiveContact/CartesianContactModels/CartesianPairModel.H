@@ -43,6 +43,8 @@ SourceFiles
 
 #include "point.H"
 #include "label.H"
+#include "UList.H"
+#include "CartesianParcels.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -99,6 +101,22 @@ public:
             vector& spring,
             unsigned char& state,
             scalar& root
+        ) const = 0;
+
+        //- Every listed pair of a sub-step, history in the engine's
+        //  arrays: the pairs (i, neighbours[s]) for s in
+        //  [start[i], start[i+1]) whose centres lie within sqrt(rangeSqr),
+        //  each as evaluatePair with the history of entry s; forces and
+        //  torques added to parcels.f and parcels.torque
+        virtual void evaluatePairs
+        (
+            const CartesianParcels<parcelType>& parcels,
+            const UList<label>& start,
+            const UList<label>& neighbours,
+            const scalar rangeSqr,
+            UList<vector>& spring,
+            UList<unsigned char>& state,
+            UList<scalar>& root
         ) const = 0;
 };
 

@@ -54,10 +54,12 @@ Description
     is right of x_m (x0 >= (c R*)^(1/3), the root at delta = 0, where the
     slope is 3c > 0) and within a few per cent of the root. The iteration
     is Halley's (Newton's with the curvature g'' = 12 x^2/R*: cubic
-    convergence, 3 to 5 steps); the equation is self-similar, so its
+    convergence, 2 to 4 steps; one from the pair's root of the last
+    sub-step); the equation is self-similar, so its
     denominator 2 g'^2 - g g'' stays positive from this start down to
     the separation overlap for any E*, R*, gamma (Newton's step is the
-    fallback). The iteration stops when the step is below 1e-15 x; when
+    fallback). The iteration stops after a step below 1e-6 x: the error
+    left, about 3 (dx/x)^3 x on the stable branch, is below round-off; when
     delta is below the separation overlap there is no root, and the caller
     must not ask (the pair and wall models check the overlap first). With gamma = 0, a = sqrt(R* delta).
 
@@ -74,6 +76,7 @@ Description
 
 SourceFiles
     JKRContactLaw.C
+    JKRContactLawI.H
 
 \*---------------------------------------------------------------------------*/
 
@@ -297,6 +300,10 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "JKRContactLawI.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

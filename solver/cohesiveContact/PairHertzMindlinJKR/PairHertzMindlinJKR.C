@@ -165,6 +165,88 @@ Foam::PairHertzMindlinJKR<CloudType>::PairHertzMindlinJKR
 }
 
 
+// * * * * * * * * * * * * * * * * Parcels of a pair * * * * * * * * * * * //
+
+template<class CloudType>
+class Foam::PairHertzMindlinJKR<CloudType>::parcelPair
+{
+    typedef typename CloudType::parcelType parcelType;
+
+    parcelType& pA_;
+    parcelType& pB_;
+
+public:
+
+    parcelPair(parcelType& pA, parcelType& pB)
+    :
+        pA_(pA),
+        pB_(pB)
+    {}
+
+    parcelType& pA() const { return pA_; }
+    parcelType& pB() const { return pB_; }
+    scalar rA() const { return 0.5*pA_.d(); }
+    scalar rB() const { return 0.5*pB_.d(); }
+    vector UA() const { return pA_.U(); }
+    vector UB() const { return pB_.U(); }
+    vector omegaA() const { return pA_.omega(); }
+    vector omegaB() const { return pB_.omega(); }
+    scalar mA() const { return pA_.mass(); }
+    scalar mB() const { return pB_.mass(); }
+    scalar IA() const { return pA_.momentOfInertia(); }
+    scalar IB() const { return pB_.momentOfInertia(); }
+
+    void add(const vector& f_AB, const vector& tA, const vector& tB) const
+    {
+        pA_.f() += f_AB;
+        pB_.f() -= f_AB;
+        pA_.torque() += tA;
+        pB_.torque() += tB;
+    }
+};
+
+
+template<class CloudType>
+class Foam::PairHertzMindlinJKR<CloudType>::flatPair
+{
+    typedef typename CloudType::parcelType parcelType;
+
+    const CartesianParcels<parcelType>& p_;
+    const label a_;
+    const label b_;
+
+public:
+
+    flatPair(const CartesianParcels<parcelType>& p, label a, label b)
+    :
+        p_(p),
+        a_(a),
+        b_(b)
+    {}
+
+    parcelType& pA() const { return *p_.parcel[a_]; }
+    parcelType& pB() const { return *p_.parcel[b_]; }
+    scalar rA() const { return p_.r[a_]; }
+    scalar rB() const { return p_.r[b_]; }
+    const vector& UA() const { return p_.U[a_]; }
+    const vector& UB() const { return p_.U[b_]; }
+    const vector& omegaA() const { return p_.omega[a_]; }
+    const vector& omegaB() const { return p_.omega[b_]; }
+    scalar mA() const { return p_.mass[a_]; }
+    scalar mB() const { return p_.mass[b_]; }
+    scalar IA() const { return p_.I[a_]; }
+    scalar IB() const { return p_.I[b_]; }
+
+    void add(const vector& f_AB, const vector& tA, const vector& tB) const
+    {
+        p_.f[a_] += f_AB;
+        p_.f[b_] -= f_AB;
+        p_.torque[a_] += tA;
+        p_.torque[b_] += tB;
+    }
+};
+
+
 // * * * * * * * * * * * * * * * History of a pair * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -375,8 +457,9 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
     const point& xB
 ) const
 {
+    parcelPair pair(pA, pB);
     recordHistory history(pA, pB);
-    evaluateContact(pA, pB, xA, xB, history);
+    evaluateContact(pair, xA, xB, history);
 }
 
 
@@ -392,25 +475,56 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
     scalar& root
 ) const
 {
+    parcelPair pair(pA, pB);
     flatHistory history(spring, state, root);
-    evaluateContact(pA, pB, xA, xB, history);
+    evaluateContact(pair, xA, xB, history);
 }
 
 
 template<class CloudType>
-template<class History>
+void Foam::PairHertzMindlinJKR<CloudType>::evaluatePairs
+(
+    const CartesianParcels<typename CloudType::parcelType>& parcels,
+    const UList<label>& start,
+    const UList<label>& neighbours,
+    const scalar rangeSqr,
+    UList<vector>& spring,
+    UList<unsigned char>& state,
+    UList<scalar>& root
+) const
+{
+    const label nParcels = start.size() - 1;
+    for (label i = 0; i < nParcels; ++i)
+    {
+        const point& x = parcels.x[i];
+
+        for (label s = start[i]; s < start[i + 1]; ++s)
+        {
+            const label j = neighbours[s];
+            if (magSqr(parcels.x[j] - x) <= rangeSqr)
+            {
+                flatPair pair(parcels, i, j);
+                flatHistory history(spring[s], state[s], root[s]);
+                evaluateContact(pair, x, parcels.x[j], history);
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+template<class Pair, class History>
 inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
 (
-    typename CloudType::parcelType& pA,
-    typename CloudType::parcelType& pB,
+    const Pair& pair,
     const point& xA,
     const point& xB,
     History& history
 ) const
 {
     const vector r_AB = xA - xB;
-    const scalar rA = 0.5*pA.d();
-    const scalar rB = 0.5*pB.d();
+    const scalar rA = pair.rA();
+    const scalar rB = pair.rB();
     const scalar rSum = rA + rB;
     const scalar Rstar = rA*rB/rSum;
     const scalar distSqr = magSqr(r_AB);
@@ -449,10 +563,10 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
         }
     }
 
-    const scalar forceCoeff = this->forceCoeff(pA, pB);
+    const scalar forceCoeff = this->forceCoeff(pair.pA(), pair.pB());
     const vector n = r_AB/(dist + VSMALL);
-    const vector U_AB = pA.U() - pB.U();
-    const scalar mStar = pA.mass()*pB.mass()/(pA.mass() + pB.mass());
+    const vector U_AB = pair.UA() - pair.UB();
+    const scalar mStar = pair.mA()*pair.mB()/(pair.mA() + pair.mB());
     const scalar deltaT = this->owner().mesh().time().deltaTValue();
 
     scalar a = 0;
@@ -491,7 +605,7 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
     vector& spring_AB = history.spring();
 
     const vector Ut =
-        U_AB - (U_AB & n)*n - ((rA*pA.omega() + rB*pB.omega()) ^ n);
+        U_AB - (U_AB & n)*n - ((rA*pair.omegaA() + rB*pair.omegaB()) ^ n);
 
     const scalar St = 8.0*Gstar_*rS;
     const scalar etaT = dampCoeff*sqrt(St*mStar);
@@ -507,10 +621,10 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
     history.setSpring(spring_AB);
 
     // Rolling resistance on the relative rolling angular velocity
-    vector wRel = pA.omega() - pB.omega();
+    vector wRel = pair.omegaA() - pair.omegaB();
     wRel -= (wRel & n)*n;
-    const scalar IA = pA.momentOfInertia();
-    const scalar IB = pB.momentOfInertia();
+    const scalar IA = pair.IA();
+    const scalar IB = pair.IB();
     const vector tR_AB =
         JKRContactLaw::rollingTorque
         (
@@ -519,11 +633,12 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
 
     const vector f_AB = forceCoeff*(fN_AB + fT_AB);
 
-    pA.f() += f_AB;
-    pB.f() -= f_AB;
-
-    pA.torque() += forceCoeff*(((-rA*n) ^ fT_AB) + tR_AB);
-    pB.torque() += forceCoeff*(((rB*n) ^ -fT_AB) - tR_AB);
+    pair.add
+    (
+        f_AB,
+        forceCoeff*(((-rA*n) ^ fT_AB) + tR_AB),
+        forceCoeff*(((rB*n) ^ -fT_AB) - tR_AB)
+    );
 }
 
 

@@ -222,18 +222,22 @@ class PairHertzMindlinJKR
         //  carries no force
         scalar releaseOverlap(const scalar Rstar) const;
 
-        //- The contact law of a pair at Cartesian positions xA, xB, with
-        //  the pair's history (whether in contact, the tangential spring)
-        //  where History keeps it
-        template<class History>
+        //- The contact law of a pair at Cartesian positions xA, xB, the
+        //  parcels' values where Pair reads them, the pair's history
+        //  (whether in contact, the tangential spring) where History
+        //  keeps it
+        template<class Pair, class History>
         inline void evaluateContact
         (
-            typename CloudType::parcelType& pA,
-            typename CloudType::parcelType& pB,
+            const Pair& pair,
             const point& xA,
             const point& xB,
             History& history
         ) const;
+
+        //- The parcels of a pair: their own fields, or the engine's arrays
+        class parcelPair;
+        class flatPair;
 
         //- History in the collision records of both parcels
         class recordHistory;
@@ -328,6 +332,19 @@ public:
             vector& spring,
             unsigned char& state,
             scalar& root
+        ) const;
+
+        //- Every listed pair of a sub-step from the engine's arrays, as
+        //  the previous function pair by pair (the same arithmetic)
+        virtual void evaluatePairs
+        (
+            const CartesianParcels<typename CloudType::parcelType>& parcels,
+            const UList<label>& start,
+            const UList<label>& neighbours,
+            const scalar rangeSqr,
+            UList<vector>& spring,
+            UList<unsigned char>& state,
+            UList<scalar>& root
         ) const;
 };
 
