@@ -163,6 +163,17 @@ public:
             scalar xStart
         );
 
+        //- The same with 1/R* given (a model caches it per R*)
+        static scalar contactRootCohesive
+        (
+            scalar delta,
+            scalar Rstar,
+            scalar invR,
+            scalar c,
+            scalar u,
+            scalar xStart
+        );
+
         //- Normal force of eq 11 (positive: repulsive) at contact radius a
         static scalar normalForce
         (

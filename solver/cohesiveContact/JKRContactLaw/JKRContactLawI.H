@@ -33,7 +33,20 @@ inline Foam::scalar Foam::JKRContactLaw::contactRootCohesive
     scalar xStart
 )
 {
-    const scalar invR = 1.0/Rstar;
+    return contactRootCohesive(delta, Rstar, 1.0/Rstar, c, u, xStart);
+}
+
+
+inline Foam::scalar Foam::JKRContactLaw::contactRootCohesive
+(
+    scalar delta,
+    scalar Rstar,
+    scalar invR,
+    scalar c,
+    scalar u,
+    scalar xStart
+)
+{
 
     // From the given start where g(x) = x^4/R* - c x - delta rises there
     // (right of its minimum: the iteration stays on the stable branch);
@@ -197,7 +210,7 @@ inline Foam::vector Foam::JKRContactLaw::rollingTorque
 
     const scalar T = min(muR*N*Rstar, Istar*wMag/deltaT);
 
-    return -T*omegaRel/wMag;
+    return (-T/wMag)*omegaRel;
 }
 
 

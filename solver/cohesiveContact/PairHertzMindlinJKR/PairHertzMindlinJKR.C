@@ -59,6 +59,8 @@ void Foam::PairHertzMindlinJKR<CloudType>::cacheRstar
         sepOverlap_ =
             JKRContactLaw::releaseOverlap(convention_, Rstar, Estar_, gamma_);
         cbrtcR_ = cbrt(c_*Rstar);
+        invRstar_ = 1.0/Rstar;
+        hertzCoeff_ = 4.0*Estar_/(3.0*Rstar);
     }
 }
 
@@ -99,7 +101,12 @@ Foam::PairHertzMindlinJKR<CloudType>::PairHertzMindlinJKR
     c_(0),
     sepRstar_(-1),
     sepOverlap_(0),
-    cbrtcR_(0)
+    cbrtcR_(0),
+    invRstar_(0),
+    hertzCoeff_(0),
+    cohesionCoeff_(0),
+    dampCoeff_(0),
+    sqrtStSn_(0)
 {
     using namespace contactCoeffs;
     const dictionary& coeffs = this->coeffDict();
@@ -123,6 +130,9 @@ Foam::PairHertzMindlinJKR<CloudType>::PairHertzMindlinJKR
     Gstar_ = JKRContactLaw::Gstar(E_, nu_, E_, nu_);
     beta_ = JKRContactLaw::beta(e_);
     c_ = 2.0*sqrt(constant::mathematical::pi*gamma_/Estar_);
+    cohesionCoeff_ = 4.0*sqrt(constant::mathematical::pi*gamma_*Estar_);
+    dampCoeff_ = 2.0*sqrt(5.0/6.0)*mag(beta_);
+    sqrtStSn_ = sqrt(4.0*Gstar_/Estar_);
 
     Info<< "    " << typeName << ": E* = " << Estar_ << " Pa, G* = " << Gstar_
         << " Pa, beta = " << beta_ << ", surfaceEnergy gamma = " << gamma_
@@ -564,29 +574,32 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
     }
 
     const scalar forceCoeff = this->forceCoeff(pair.pA(), pair.pB());
-    const vector n = r_AB/(dist + VSMALL);
+    const vector n = r_AB*(1.0/(dist + VSMALL));
     const vector U_AB = pair.UA() - pair.UB();
     const scalar mStar = pair.mA()*pair.mB()/(pair.mA() + pair.mB());
     const scalar deltaT = this->owner().mesh().time().deltaTValue();
 
+    // Eq 11 (with gamma > 0 in the root x = sqrt(a), x^3 = a^(3/2))
+    cacheRstar(Rstar);
     scalar a = 0;
+    scalar FJKR = 0;
     if (gamma_ > 0)
     {
-        cacheRstar(Rstar);
         const scalar x =
             JKRContactLaw::contactRootCohesive
             (
-                delta, Rstar, c_, cbrtcR_, history.root()
+                delta, Rstar, invRstar_, c_, cbrtcR_, history.root()
             );
         history.setRoot(x);
         a = x*x;
+        const scalar x3 = a*x;
+        FJKR = hertzCoeff_*x3*x3 - cohesionCoeff_*x3;
     }
     else
     {
-        a = JKRContactLaw::contactRadius(delta, Rstar, Estar_, gamma_);
+        a = sqrt(Rstar*max(delta, scalar(0)));
+        FJKR = hertzCoeff_*a*a*a;
     }
-    const scalar FJKR =
-        JKRContactLaw::normalForce(a, Rstar, Estar_, gamma_);
 
     // Radius of the stiffnesses S_n = 2 E* r_s, S_t = 8 G* r_s: Hertz's
     // sqrt(R* delta) for edem (eqs 15, 16; zero across a gap), the JKR
@@ -595,9 +608,8 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
         edem ? sqrt(Rstar*max(delta, scalar(0))) : a;
 
     // Damping (eq 13)
-    const scalar dampCoeff = 2.0*sqrt(5.0/6.0)*mag(beta_);
     const scalar Sn = 2.0*Estar_*rS;
-    const scalar etaN = dampCoeff*sqrt(Sn*mStar);
+    const scalar etaN = dampCoeff_*sqrt(Sn*mStar);
 
     const vector fN_AB = (FJKR - etaN*(U_AB & n))*n;
 
@@ -608,7 +620,7 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
         U_AB - (U_AB & n)*n - ((rA*pair.omegaA() + rB*pair.omegaB()) ^ n);
 
     const scalar St = 8.0*Gstar_*rS;
-    const scalar etaT = dampCoeff*sqrt(St*mStar);
+    const scalar etaT = etaN*sqrtStSn_;
 
     const scalar load =
         JKRContactLaw::frictionLoad(convention_, FJKR, Rstar, gamma_);

@@ -195,6 +195,17 @@ class PairHertzMindlinJKR
         mutable scalar sepOverlap_;
         mutable scalar cbrtcR_;
 
+        //- 1/R*, 4 E*/(3 R*) for that R*, and 4 sqrt(pi gamma E*) (the
+        //  terms of eq 11 with a = x^2: 4 E* x^6/(3 R*) - 4 sqrt(...) x^3)
+        mutable scalar invRstar_;
+        mutable scalar hertzCoeff_;
+        scalar cohesionCoeff_;
+
+        //- 2 sqrt(5/6) |beta| of eqs 13-14, and sqrt(S_t/S_n) =
+        //  sqrt(4 G*/E*), so that eta_t = eta_n sqrt(S_t/S_n)
+        scalar dampCoeff_;
+        scalar sqrtStSn_;
+
 
     // Private Member Functions
 
