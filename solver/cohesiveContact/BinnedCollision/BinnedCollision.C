@@ -856,14 +856,43 @@ void Foam::BinnedCollision<CloudType>::takeHistory()
     pairRoot_.setSize(nPairs);
     pairRoot_ = 0;
 
-    // Local parcels by their global identity (origProc, origId): any
-    // other partner of a record is a halo copy, whose pair stays in the
-    // records
-    HashTable<label, labelPair, Hash<labelPair>> local(2*nParcels);
+    // Local parcels by their global identity (origProc, origId): a table
+    // by origId for those of this processor's origin (dense: the ids a
+    // processor gives), a hash for the others; any other partner of a
+    // record is a halo copy, whose pair stays in the records
+    const label myProc = Pstream::myProcNo();
+    label maxId = -1;
     for (label i = 0; i < nParcels; ++i)
     {
-        local.insert(labelPair(parcels_[i]->origProc(), origIds_[i]), i);
+        if (parcels_[i]->origProc() == myProc)
+        {
+            maxId = max(maxId, origIds_[i]);
+        }
     }
+    const bool dense = (maxId < 4*nParcels + 1024);
+    localById_.setSize(dense ? maxId + 1 : 0);
+    localById_ = -1;
+    HashTable<label, labelPair, Hash<labelPair>> local;
+    for (label i = 0; i < nParcels; ++i)
+    {
+        const label proc = parcels_[i]->origProc();
+        if (dense && proc == myProc)
+        {
+            localById_[origIds_[i]] = i;
+        }
+        else
+        {
+            local.insert(labelPair(proc, origIds_[i]), i);
+        }
+    }
+    auto localIndex = [&](const label proc, const label id)
+    {
+        if (dense && proc == myProc)
+        {
+            return id >= 0 && id <= maxId ? localById_[id] : label(-1);
+        }
+        return local.lookup(labelPair(proc, id), -1);
+    };
 
     DynamicList<label> keep;
     for (label i = 0; i < nParcels; ++i)
@@ -881,11 +910,7 @@ void Foam::BinnedCollision<CloudType>::takeHistory()
         {
             const auto& rec = pairRecords[r];
             const label k =
-                local.lookup
-                (
-                    labelPair(rec.origProcOfOther(), rec.origIdOfOther()),
-                    -1
-                );
+                localIndex(rec.origProcOfOther(), rec.origIdOfOther());
 
             // The pair's entry in the lower parcel's sorted row
             label slot = -1;

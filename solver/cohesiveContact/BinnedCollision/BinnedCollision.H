@@ -288,6 +288,10 @@ class BinnedCollision
         DynamicList<vector> parcelF_;
         DynamicList<vector> parcelTorque_;
 
+        //- Parcel index by origId of the parcels of this processor's
+        //  origin (-1: none), while taking the history
+        DynamicList<label> localById_;
+
         //- Parcel ordering of the last build still valid
         bool valid_;
 
