@@ -255,7 +255,35 @@ void Foam::BinnedCollision<CloudType>::checkSizes() const
 template<class CloudType>
 bool Foam::BinnedCollision<CloudType>::gatherParcels()
 {
-    bool same = (parcels_.size() == this->owner().size());
+    const label n = this->owner().size();
+    bool same = (parcels_.size() == n);
+
+    // With the fast-path pair loop, what it reads, in the same pass
+    const bool flat = useFlatHistory();
+    if (flat)
+    {
+        parcelU_.setSize(n);
+        parcelOmega_.setSize(n);
+        parcelR_.setSize(n);
+        parcelMass_.setSize(n);
+        parcelI_.setSize(n);
+    }
+
+    auto take = [&](parcelType& p, const label i)
+    {
+        positions_[i] =
+            externalPositions_ ? (*externalPositions_)[i] : p.position();
+        p.f() = Zero;
+        p.torque() = Zero;
+        if (flat)
+        {
+            parcelU_[i] = p.U();
+            parcelOmega_[i] = p.omega();
+            parcelR_[i] = 0.5*p.d();
+            parcelMass_[i] = p.mass();
+            parcelI_[i] = p.momentOfInertia();
+        }
+    };
 
     label i = 0;
     if (same)
@@ -267,17 +295,13 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
                 same = false;
                 break;
             }
-            positions_[i] =
-                externalPositions_ ? (*externalPositions_)[i] : p.position();
-            p.f() = Zero;
-            p.torque() = Zero;
+            take(p, i);
             ++i;
         }
     }
 
     if (!same)
     {
-        const label n = this->owner().size();
         parcels_.setSize(n);
         origIds_.setSize(n);
         positions_.setSize(n);
@@ -287,10 +311,7 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
         {
             parcels_[i] = &p;
             origIds_[i] = p.origId();
-            positions_[i] =
-                externalPositions_ ? (*externalPositions_)[i] : p.position();
-            p.f() = Zero;
-            p.torque() = Zero;
+            take(p, i);
             ++i;
         }
     }
@@ -1040,25 +1061,11 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
 
     if (historyTaken_)
     {
-        // The parcels' values in arrays, one loop of the model over the
-        // list, the forces added to the parcels (zero before: the same
-        // sums in the same order)
-        parcelU_.setSize(nParcels);
-        parcelOmega_.setSize(nParcels);
-        parcelR_.setSize(nParcels);
-        parcelMass_.setSize(nParcels);
-        parcelI_.setSize(nParcels);
+        // The parcels' values in arrays (gatherParcels), one loop of the
+        // model over the list, the forces added to the parcels (zero
+        // before: the same sums in the same order)
         parcelF_.setSize(nParcels);
         parcelTorque_.setSize(nParcels);
-        for (label i = 0; i < nParcels; ++i)
-        {
-            const parcelType& p = *parcels_[i];
-            parcelU_[i] = p.U();
-            parcelOmega_[i] = p.omega();
-            parcelR_[i] = 0.5*p.d();
-            parcelMass_[i] = p.mass();
-            parcelI_[i] = p.momentOfInertia();
-        }
         parcelF_ = Zero;
         parcelTorque_ = Zero;
 
@@ -1083,8 +1090,8 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
         for (label i = 0; i < nParcels; ++i)
         {
             parcelType& p = *parcels_[i];
-            p.f() += parcelF_[i];
-            p.torque() += parcelTorque_[i];
+            p.f() = parcelF_[i];
+            p.torque() = parcelTorque_[i];
         }
     }
 

@@ -158,25 +158,26 @@ inline Foam::vector Foam::JKRContactLaw::tangentialForce
 )
 {
     // Keep the spring in the current tangent plane, with its length
-    const scalar len0 = mag(spring);
+    // (squared lengths: one root)
+    const scalar len0Sqr = magSqr(spring);
     spring -= (spring & n)*n;
-    const scalar len1 = mag(spring);
-    if (len1 > VSMALL)
+    const scalar len1Sqr = magSqr(spring);
+    if (len1Sqr > 0)
     {
-        spring *= len0/len1;
+        spring *= sqrt(len0Sqr/len1Sqr);
     }
 
     spring += Ut*deltaT;
 
     vector fT = -St*spring - etaT*Ut;
 
-    const scalar fTMag = mag(fT);
+    const scalar fTMagSqr = magSqr(fT);
 
-    if (fTMag > limit)
+    if (fTMagSqr > sqr(limit))
     {
         // Sliding: the force sits on the Coulomb limit along the trial
         // force, and the spring holds what the elastic part can carry
-        fT *= limit/fTMag;
+        fT *= limit/sqrt(fTMagSqr);
 
         if (St > VSMALL)
         {
