@@ -141,7 +141,13 @@ Usage
     \endverbatim
 
 SourceFiles
-    BinnedCollision.C
+    BinnedCollision.C             (the sub-step, its lists' renewal)
+    BinnedCollisionPairLists.C    (bins, pair list)
+    BinnedCollisionWalls.C        (wall faces, envelopes, candidates, sites)
+    BinnedCollisionHalo.C         (halo exchange between processors)
+    BinnedCollisionPairs.C        (pair evaluation, history in arrays)
+    BinnedCollisionContactSpeed.C (the contact-speed bound)
+    binGrid.H, wallSites.H        (the bins; the wall-site geometry)
 
 \*---------------------------------------------------------------------------*/
 
@@ -149,6 +155,7 @@ SourceFiles
 #define BinnedCollision_H
 
 #include "CollisionModel.H"
+#include "binGrid.H"
 #include "CartesianPairModel.H"
 #include "CartesianWallModel.H"
 #include "WallSiteData.H"
@@ -329,6 +336,16 @@ class BinnedCollision
         //- Build the bins and the pair and/or the wall lists
         void buildLists(const bool pairs, const bool walls);
 
+        //- Build the wall faces, their envelopes and each parcel's
+        //  candidate faces from the bins of a build
+        void buildWallLists
+        (
+            const binnedCollisionDetail::binGrid& grid,
+            const labelList& binStart,
+            const labelList& binParcels,
+            const boundBox& parcelBb
+        );
+
         //- Parallel: choose the parcels to send at a build
         void buildSendLists();
 
@@ -436,6 +453,11 @@ public:
 
 #ifdef NoRepository
     #include "BinnedCollision.C"
+    #include "BinnedCollisionPairLists.C"
+    #include "BinnedCollisionWalls.C"
+    #include "BinnedCollisionHalo.C"
+    #include "BinnedCollisionPairs.C"
+    #include "BinnedCollisionContactSpeed.C"
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
