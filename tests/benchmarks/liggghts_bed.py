@@ -20,7 +20,8 @@ Method
       friction, walls the same model; and the same plus cohesion sjkr
       (cohesionEnergyDensity below: there for the cost of the cohesion
       term). Neighbour skin 4.2 um, binned, rebuilt when needed. Loop time:
-      LIGGGHTS's own "Loop time" of the run (start-up excluded).
+      LIGGGHTS's own "Loop time" of the run (start-up excluded); with
+      --clock cpu, the run's CPU time less that of a one-step run.
     - fbald: tests/contactDriver (the colliding cloud, no gas coupling,
       gravity), binnedCollision with pairHertzMindlinJKR + wallHertzMindlin
       (gamma = 4e-5 J/m2 between particles, none at the walls) on the
@@ -30,7 +31,8 @@ Method
       (cartesianSubCycles yes), as the coupled solver runs; (c) as (b)
       with the pair history in the collision records at every sub-step
       (flatHistory no), the engine's other path. Loop time: the
-      run's wall time less that of a one-step run of the same case.
+      run's wall time (--clock cpu: CPU time) less that of a one-step
+      run of the same case.
     In (b) and (c) the Rayleigh bound asks for ten sub-cycles a fluid step,
     the Hertz bound of a fast parcel for more in some steps; the DEM steps
     are those run (the sub-cycles of the log).
@@ -42,7 +44,7 @@ Method
 Usage
     python tests/benchmarks/liggghts_bed.py [--sizes 5000 20000]
         [--steps 5000] [--repeats 3] [--name liggghts_bed] [--beds DIR]
-        [--configs ...]
+        [--configs ...] [--clock wall|cpu]
 --beds keeps the settled beds there (made when absent, reused otherwise, so
 a later run times the same beds). Writes tests/benchmarks/results/<name>.md
 and <name>.csv.
@@ -213,20 +215,39 @@ def liggghts_case(n: int, xyz: np.ndarray, work: Path, cohesion: bool,
     head, models = _liggghts_common(cohesion)
     (work / "in.run").write_text(head + "read_data bed.data\n" + models
                                  + f"thermo {steps}\nrun {steps}\n")
+    (work / "in.run1").write_text(head + "read_data bed.data\n" + models
+                                  + "thermo 1\nrun 1\n")
     return work
 
 
-def liggghts_run(exe: str, case: Path) -> tuple[float, float, int]:
-    """Loop time (s), peak RSS (MiB), steps."""
-    proc = subprocess.run(["/usr/bin/time", "-v", exe, "-in", "in.run", "-log",
+def _time_v(text: str) -> tuple[float, float]:
+    """CPU seconds (user + system) and peak RSS (MiB) of /usr/bin/time -v."""
+    cpu = sum(float(v) for v in re.findall(
+        r"(?:User|System) time \(seconds\): ([0-9.]+)", text))
+    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", text)
+    return cpu, int(rss.group(1)) / 1024
+
+
+def _liggghts_once(exe: str, case: Path, inp: str) -> tuple[float, float, float, int]:
+    proc = subprocess.run(["/usr/bin/time", "-v", exe, "-in", inp, "-log",
                            "log.run", "-echo", "none", "-screen", "screen.run"],
                           cwd=case, stderr=subprocess.PIPE, text=True)
     log = (case / "log.run").read_text(errors="replace")
     m = re.search(r"Loop time of ([0-9.eE+-]+) on 1 procs for (\d+) steps", log)
     if proc.returncode != 0 or not m:
         raise RuntimeError(f"LIGGGHTS failed in {case}:\n{log[-3000:]}")
-    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stderr)
-    return float(m.group(1)), int(rss.group(1)) / 1024, int(m.group(2))
+    cpu, rss = _time_v(proc.stderr)
+    return float(m.group(1)), cpu, rss, int(m.group(2))
+
+
+def liggghts_run(exe: str, case: Path, clock: str = "wall") -> tuple[float, float, int]:
+    """Loop time (s), peak RSS (MiB), steps. clock cpu: the CPU time of the
+    run less that of a one-step run of the same input (start-up)."""
+    loop, cpu, rss, steps = _liggghts_once(exe, case, "in.run")
+    if clock == "wall":
+        return loop, rss, steps
+    _, cpu1, _, steps1 = _liggghts_once(exe, case, "in.run1")
+    return cpu - cpu1, rss, steps - steps1
 
 
 # ------------------------------------------------------------------ fbald
@@ -249,7 +270,8 @@ def fbald_case(n: int, xyz: np.ndarray, dest: Path, cartesian: bool,
     return case
 
 
-def fbald_run(case: Path, steps: int, dt: float) -> tuple[float, float, str]:
+def fbald_run(case: Path, steps: int, dt: float,
+              clock: str = "wall") -> tuple[float, float, str]:
     set_end_time(case, steps * dt)
     for t in case.glob("[0-9]*"):
         if t.name != "0":
@@ -261,17 +283,17 @@ def fbald_run(case: Path, steps: int, dt: float) -> tuple[float, float, str]:
     log = (case / "log.contactDriver").read_text()
     if proc.returncode != 0 or "End" not in log:
         raise RuntimeError(f"contactDriver failed in {case}:\n{log[-3000:]}")
-    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)",
-                    (case / "log.time").read_text())
-    return wall, int(rss.group(1)) / 1024, log
+    cpu, rss = _time_v((case / "log.time").read_text())
+    return (wall if clock == "wall" else cpu), rss, log
 
 
-def fbald_timed(case: Path, steps: int, cartesian: bool) -> tuple[float, float, int]:
+def fbald_timed(case: Path, steps: int, cartesian: bool,
+                clock: str = "wall") -> tuple[float, float, int]:
     """Loop time (s), peak RSS (MiB), DEM steps of the loop."""
     sub = FLUID_SUBCYCLES if cartesian else 1
     fluid_steps = steps // sub
-    full, rss, log = fbald_run(case, fluid_steps, DT * sub)
-    startup, _, log1 = fbald_run(case, 1, DT * sub)
+    full, rss, log = fbald_run(case, fluid_steps, DT * sub, clock)
+    startup, _, log1 = fbald_run(case, 1, DT * sub, clock)
     if not cartesian:
         return full - startup, rss, fluid_steps - 1
     # DEM steps as run: ten sub-cycles a step or more where the Hertz bound
@@ -298,6 +320,10 @@ def main(argv=None) -> int:
                     help="a line for the table's caption (the engine version)")
     ap.add_argument("--beds", type=Path, default=None,
                     help="folder of the settled beds (kept, reused)")
+    ap.add_argument("--clock", choices=["wall", "cpu"], default="wall",
+                    help="loop time as wall time (LIGGGHTS's Loop time) or as"
+                         " CPU time less a one-step run's (a machine shared"
+                         " with other runs)")
     args = ap.parse_args(argv)
     if args.steps % FLUID_SUBCYCLES:
         ap.error(f"--steps must be a multiple of {FLUID_SUBCYCLES}")
@@ -328,10 +354,10 @@ def main(argv=None) -> int:
             for rep in range(args.repeats):
                 for c in args.configs:
                     if c.startswith("liggghts"):
-                        loop, mem, k = liggghts_run(exe, cases[c])
+                        loop, mem, k = liggghts_run(exe, cases[c], args.clock)
                     else:
                         loop, mem, k = fbald_timed(cases[c], args.steps,
-                                                   c != "fbald_1")
+                                                   c != "fbald_1", args.clock)
                     loops[c].append(loop)
                     rss[c].append(mem)
                     steps[c] = k
@@ -369,7 +395,9 @@ def main(argv=None) -> int:
                                                else f" ({r['ratio']:.2f}x)"))
         md.append(f"| {CONFIGS[c]} | " + " | ".join(cells) + " |")
     md.append("")
-    md.append(f"Particle-steps per second, median of {args.repeats} interleaved runs of"
+    clock = ("" if args.clock == "wall" else
+             " (loop time: CPU time less that of a one-step run)")
+    md.append(f"Particle-steps per second{clock}, median of {args.repeats} interleaved runs of"
               f" {args.steps} DEM steps of {DT:g} s on the bed LIGGGHTS settled"
               f" ({SETTLE_STEPS} steps), ratios against LIGGGHTS Hertz-Mindlin of the"
               f" same run; peak resident memory (MiB): "

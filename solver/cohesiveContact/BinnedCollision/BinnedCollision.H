@@ -82,8 +82,13 @@ Description
       after a list build), used and expired there sub-step by sub-step by
       the same rules, and written back at the end of the fluid step
       (before a list build): no record search inside the sub-cycles. The
-      JKR contact radius of a pair in contact is iterated from its value
-      of the last sub-step (one or two Halley steps). The same contacts
+      pair model then takes the whole list in one call
+      (CartesianPairModel::evaluatePairs) over the parcels' velocities,
+      spins, radii, masses and inertias, gathered into arrays in the
+      sub-step's pass over the parcels (CartesianParcels); its forces are
+      summed there and given to the parcels once. The JKR contact radius
+      of a pair in contact is iterated from its value of the last
+      sub-step (one Halley step at rest). The same contacts
       and, up to round-off, the same trajectories as with the history in
       the records (flatHistory no).
     - Sub-cycling: as pairCollision, the largest count the pair and wall
