@@ -20,6 +20,7 @@ License
 
 #include "CartesianCollidingCloud.H"
 #include "BinnedCollision.H"
+#include "binnedCollisionLibrarySize.H"
 #include "subCycleTime.H"
 #include "Switch.H"
 
@@ -56,6 +57,19 @@ Foam::CartesianCollidingCloud<CloudType>::CartesianCollidingCloud
     CloudType(cloudName, rho, U, mu, g, readFields),
     cartesianSubCycles_(false)
 {
+    // This executable's copies of the engine's templates run on the
+    // library's engine: both must see one class
+    if (sizeof(binnedType) != binnedCollisionLibrarySize<CloudType>())
+    {
+        FatalErrorInFunction
+            << "this executable was compiled against other binnedCollision"
+            << " headers than libfbaldCohesiveContact (a BinnedCollision of "
+            << sizeof(binnedType) << " bytes here, "
+            << binnedCollisionLibrarySize<CloudType>()
+            << " in the library): rebuild both with ./Allwmake"
+            << exit(FatalError);
+    }
+
     const dictionary& solutionDict = this->solution().dict();
 
     if (solutionDict.found("cartesianSubCycles"))
