@@ -82,8 +82,13 @@ Description
       after a list build), used and expired there sub-step by sub-step by
       the same rules, and written back at the end of the fluid step
       (before a list build): no record search inside the sub-cycles. The
-      JKR contact radius of a pair in contact is iterated from its value
-      of the last sub-step (one or two Halley steps). The same contacts
+      pair model then takes the whole list in one call
+      (CartesianPairModel::evaluatePairs) over the parcels' velocities,
+      spins, radii, masses and inertias, gathered into arrays in the
+      sub-step's pass over the parcels (CartesianParcels); its forces are
+      summed there and given to the parcels once. The JKR contact radius
+      of a pair in contact is iterated from its value of the last
+      sub-step (one Halley step at rest). The same contacts
       and, up to round-off, the same trajectories as with the history in
       the records (flatHistory no).
     - Sub-cycling: as pairCollision, the largest count the pair and wall
@@ -141,7 +146,13 @@ Usage
     \endverbatim
 
 SourceFiles
-    BinnedCollision.C
+    BinnedCollision.C             (the sub-step, its lists' renewal)
+    BinnedCollisionPairLists.C    (bins, pair list)
+    BinnedCollisionWalls.C        (wall faces, envelopes, candidates, sites)
+    BinnedCollisionHalo.C         (halo exchange between processors)
+    BinnedCollisionPairs.C        (pair evaluation, history in arrays)
+    BinnedCollisionContactSpeed.C (the contact-speed bound)
+    binGrid.H, wallSites.H        (the bins; the wall-site geometry)
 
 \*---------------------------------------------------------------------------*/
 
@@ -149,6 +160,7 @@ SourceFiles
 #define BinnedCollision_H
 
 #include "CollisionModel.H"
+#include "binGrid.H"
 #include "CartesianPairModel.H"
 #include "CartesianWallModel.H"
 #include "WallSiteData.H"
@@ -277,6 +289,21 @@ class BinnedCollision
         DynamicList<scalar> pairRoot_;
         bool historyTaken_;
 
+        //- While the history is taken: the parcels' velocities, angular
+        //  velocities, radii, masses and moments of inertia of this
+        //  sub-step, and the pair forces and torques summed
+        DynamicList<vector> parcelU_;
+        DynamicList<vector> parcelOmega_;
+        DynamicList<scalar> parcelR_;
+        DynamicList<scalar> parcelMass_;
+        DynamicList<scalar> parcelI_;
+        DynamicList<vector> parcelF_;
+        DynamicList<vector> parcelTorque_;
+
+        //- Parcel index by origId of the parcels of this processor's
+        //  origin (-1: none), while taking the history
+        DynamicList<label> localById_;
+
         //- Parcel ordering of the last build still valid
         bool valid_;
 
@@ -313,6 +340,16 @@ class BinnedCollision
 
         //- Build the bins and the pair and/or the wall lists
         void buildLists(const bool pairs, const bool walls);
+
+        //- Build the wall faces, their envelopes and each parcel's
+        //  candidate faces from the bins of a build
+        void buildWallLists
+        (
+            const binnedCollisionDetail::binGrid& grid,
+            const labelList& binStart,
+            const labelList& binParcels,
+            const boundBox& parcelBb
+        );
 
         //- Parallel: choose the parcels to send at a build
         void buildSendLists();
@@ -421,6 +458,11 @@ public:
 
 #ifdef NoRepository
     #include "BinnedCollision.C"
+    #include "BinnedCollisionPairLists.C"
+    #include "BinnedCollisionWalls.C"
+    #include "BinnedCollisionHalo.C"
+    #include "BinnedCollisionPairs.C"
+    #include "BinnedCollisionContactSpeed.C"
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
