@@ -187,11 +187,17 @@ def write(rows: list[dict], spread: dict) -> None:
            + "; ".join(f"{c} {label} {spread[c, name]:.3g}" for c in CASES
                        for name, label, _ in METRICS if (c, name) in spread) + ".", "",
            "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    def known(x: float, fmt: str) -> str:
+        return "-" if math.isnan(x) else format(x, fmt)
+
     for r in rows:
-        cells = [str(r["particles"]), r["case"], f"{r['cpu_s']:.0f}",
-                 f"{r['window_start']:.4g}" + ("" if r["steady"] else " (not steady)")]
+        # the committed study keeps no CPU times, and a window the check
+        # does not find steady has no start and no standard error
+        cells = [str(r["particles"]), r["case"], known(r["cpu_s"], ".0f"),
+                 known(r["window_start"], ".4g") if r["steady"] else "not steady"]
         for name, _, _ in METRICS:
-            cells.append(f"{r[name]:.4g} ± {r[name + '_se']:.2g}")
+            se = r[name + "_se"]
+            cells.append(f"{r[name]:.4g}" + ("" if math.isnan(se) else f" ± {se:.2g}"))
             cells.append("-" if r["particles"] == 8000 else f"{r[name] - ref[r['case']][name]:+.3g}")
         out.append("| " + " | ".join(cells) + " |")
     out += ["", "The wall's effect (20 kHz / 20 µm less base):", "",
