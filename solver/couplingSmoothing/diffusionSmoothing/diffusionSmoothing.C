@@ -19,6 +19,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "diffusionSmoothing.H"
+#include "diffusionSweeps.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
 #include "fvmSup.H"
@@ -26,8 +27,6 @@ License
 #include "fvcLaplacian.H"
 #include "zeroGradientFvPatchFields.H"
 #include "boundedEntry.H"
-
-#include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -156,102 +155,43 @@ void Foam::couplingSmoothings::diffusion::integrateExplicit
     // /h_f (q_N - q_P) across a face: the total changes only by round-off,
     // and at most half of a cell's content leaves it in a step, so the
     // field stays positive.
+
+    // The sweeps are the mesh's until it moves (diffusionSweeps); another
+    // bandwidth's are replaced
+    const diffusionSweeps* existing =
+        mesh_.findObject<diffusionSweeps>(diffusionSweeps::typeName);
+    if (existing && existing->bandwidth() != bandwidth_)
+    {
+        diffusionSweeps::Delete(mesh_);
+    }
+    const diffusionSweeps& sweeps = diffusionSweeps::New(mesh_, bandwidth_);
+
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();
-    const surfaceScalarField& deltaCoeffs = mesh_.nonOrthDeltaCoeffs();
-    const surfaceVectorField& Sf = mesh_.Sf();
-    const surfaceScalarField& magSf = mesh_.magSf();
     const scalarField& V = mesh_.V();
     const fvBoundaryMesh& patches = mesh_.boundary();
-    const scalar halfB2(0.5*sqr(bandwidth_));
 
     for (direction d = 0; d < vector::nComponents; ++d)
     {
-        // Face coefficients T_f |Sf| n_d^2/h_f, the face's step count, and
-        // each cell's sum of them (positivity)
-        scalar nMatch = 0;
-        scalarField cellSum(mesh_.nCells(), Zero);
+        const diffusionSweeps::sweep& s = sweeps[d];
 
-        auto faceCoeff = [&](const vector& S, const scalar magS,
-                             const scalar delta) -> scalar
-        {
-            const scalar nd2 = sqr(S[d]/magS);
-            const scalar Tf = halfB2 + 1.0/(12*sqr(delta));
-            if (nd2 > 0.5)
-            {
-                const scalar m = Tf*sqr(delta);
-                nMatch = max(nMatch, 6*m/(1 + 1/(120*m)));
-            }
-            return Tf*magS*nd2*delta;
-        };
-
-        // Only the faces that carry the direction are swept (on a Cartesian
-        // mesh, a third of them)
-        DynamicList<label> faces(own.size());
-        DynamicList<scalar> cInternal(own.size());
-        forAll(own, facei)
-        {
-            const scalar c =
-                faceCoeff(Sf[facei], magSf[facei], deltaCoeffs[facei]);
-            if (c != 0)
-            {
-                faces.append(facei);
-                cInternal.append(c);
-                cellSum[own[facei]] += c;
-                cellSum[nei[facei]] += c;
-            }
-        }
-
-        PtrList<scalarField> cCoupled(patches.size());
-        forAll(patches, patchi)
-        {
-            if (!patches[patchi].coupled())
-            {
-                continue;
-            }
-            const labelUList& cells = patches[patchi].faceCells();
-            cCoupled.set(patchi, new scalarField(cells.size()));
-            scalarField& c = cCoupled[patchi];
-            forAll(cells, i)
-            {
-                c[i] = faceCoeff
-                (
-                    Sf.boundaryField()[patchi][i],
-                    magSf.boundaryField()[patchi][i],
-                    deltaCoeffs.boundaryField()[patchi][i]
-                );
-                cellSum[cells[i]] += c[i];
-            }
-        }
-
-        // A direction no face carries (a 2-D mesh's empty one) is skipped
-        reduce(nMatch, maxOp<scalar>());
-        if (nMatch <= 0)
-        {
-            continue;
-        }
-        const scalar outflow = gMax(scalarField(cellSum/V));
-        const label nSteps =
-            max(label(std::round(nMatch)), label(ceil(2*outflow - SMALL)));
-        const scalar perStep = 1.0/max(nSteps, label(1));
-
-        for (label step = 0; step < nSteps; ++step)
+        for (label step = 0; step < s.nSteps; ++step)
         {
             q.correctBoundaryConditions();
             const Field<Type>& qi = q.primitiveField();
             Field<Type> dq(qi.size(), Zero);
 
-            forAll(faces, i)
+            forAll(s.faces, i)
             {
-                const label facei = faces[i];
+                const label facei = s.faces[i];
                 const Type flux =
-                    (perStep*cInternal[i])*(qi[nei[facei]] - qi[own[facei]]);
+                    s.coeffs[i]*(qi[nei[facei]] - qi[own[facei]]);
                 dq[own[facei]] += flux;
                 dq[nei[facei]] -= flux;
             }
             forAll(patches, patchi)
             {
-                if (!cCoupled.set(patchi))
+                if (!s.coupled.set(patchi))
                 {
                     continue;
                 }
@@ -260,10 +200,10 @@ void Foam::couplingSmoothings::diffusion::integrateExplicit
                 (
                     q.boundaryField()[patchi].patchNeighbourField()
                 );
-                const scalarField& c = cCoupled[patchi];
+                const scalarField& c = s.coupled[patchi];
                 forAll(cells, i)
                 {
-                    dq[cells[i]] += (perStep*c[i])*(qNbr[i] - qi[cells[i]]);
+                    dq[cells[i]] += c[i]*(qNbr[i] - qi[cells[i]]);
                 }
             }
 
