@@ -86,11 +86,12 @@ def test_pressure_drop_balances_bed_weight(smoke):
 
 @pytest.fixture(scope="module")
 def smoothed(tmp_path_factory):
-    """The smoke bed with the coupling fields smoothed (diffusion, 3 d)."""
+    """The smoke bed with the coupling fields smoothed (diffusion at the
+    template's bandwidth)."""
     import shutil
     case = tmp_path_factory.mktemp("smoothed") / "bed"
     shutil.copytree(TEMPLATE, case)
-    set_parameters(case, couplingSmoothing="diffusion", smoothingBandwidth=3.0)
+    set_parameters(case, couplingSmoothing="diffusion")
     return case, run_case(case)
 
 
