@@ -71,6 +71,7 @@ Usage
 #include "gasCompressibility.H"
 #include "coatingModel.H"
 #include "boundedEntry.H"
+#include "profiling.H"
 
 // Upstream's createFields.H names the cloud type through this macro: the
 // colliding cloud with Cartesian DEM sub-cycles (cartesianSubCycles)
@@ -140,7 +141,9 @@ int main(int argc, char *argv[])
         DynamicList<point> cloudPositions;
         if (frozenMeshTracking)
         {
+            addProfiling(profCloudFrozen, "fbald::evolveCloud");
             #include "evolveCloudOnFrozenMesh.H"
+            endProfiling(profCloudFrozen);
         }
         else
         {
@@ -148,7 +151,9 @@ int main(int argc, char *argv[])
             kinematicCloud.storeGlobalPositions();
         }
 
+        addProfiling(profMoveMesh, "fbald::moveMesh");
         #include "moveMesh.H"
+        endProfiling(profMoveMesh);
 
         #include "relocateCloud.H"
 
@@ -170,18 +175,26 @@ int main(int argc, char *argv[])
         // Upstream's order: the parcels tracked through the moving mesh
         if (!frozenMeshTracking)
         {
+            addProfiling(profCloud, "fbald::evolveCloud");
             #include "evolveCloud.H"
+            endProfiling(profCloud);
         }
         #include "cloudHealthGuard.H"
 
+        addProfiling(profCoupling, "fbald::couplingFields");
         #include "couplingFields.H"
+        endProfiling(profCoupling);
 
         // Gas: PIMPLE outer loop, PISO pressure correctors
         while (pimple.loop())
         {
+            addProfiling(profUcEqn, "fbald::UcEqn");
             #include "UcEqn.H"
+            endProfiling(profUcEqn);
 
+            addProfiling(profPressure, "fbald::pressureCorrectors");
             #include "pressureCorrectors.H"
+            endProfiling(profPressure);
 
             #include "correctTurbulence.H"
         }
@@ -194,6 +207,7 @@ int main(int argc, char *argv[])
         // The precursor and the particles' coverage, after the gas
         if (coating.active())
         {
+            addProfiling(profCoating, "fbald::coating");
             coating.correct(kinematicCloud, alphac, alphacf*phic, smoothing);
         }
 

@@ -19,6 +19,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "BinnedCollision.H"
+#include "profiling.H"
 #include "PairModel.H"
 #include "WallModel.H"
 #include "cyclicPolyPatch.H"
@@ -435,11 +436,13 @@ void Foam::BinnedCollision<CloudType>::collide()
             // The arrays follow the pair list's order
             returnHistory();
         }
+        addProfiling(lists, "binnedCollision::lists");
         buildLists(rebuild, rebuildWalls);
     }
 
     if (Pstream::parRun())
     {
+        addProfiling(halo, "binnedCollision::halo");
         exchangeHalo();
         if (rebuild)
         {
@@ -452,11 +455,17 @@ void Foam::BinnedCollision<CloudType>::collide()
         takeHistory();
     }
 
-    pairInteraction();
-
-    wallInteraction();
+    {
+        addProfiling(pairs, "binnedCollision::pairs");
+        pairInteraction();
+    }
+    {
+        addProfiling(walls, "binnedCollision::walls");
+        wallInteraction();
+    }
 
     // Contacts not touched this sub-step expire, as in pairCollision
+    addProfiling(records, "binnedCollision::records");
     if (historyTaken_)
     {
         forAll(pairState_, s)

@@ -19,6 +19,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "CartesianCollidingCloud.H"
+#include "profiling.H"
 #include "BinnedCollision.H"
 #include "binnedCollisionLibrarySize.H"
 #include "subCycleTime.H"
@@ -151,6 +152,7 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
     const scalar deltaT = time.deltaTValue();
 
     // Positions and gas values at the start of the fluid step
+    addProfiling(gather, "cartesianSubCycles::gasAtParcels");
     const label n = this->size();
     parcels_.clear();
     x0_.clear();
@@ -172,6 +174,7 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
         muc_.append(td.muc());
     }
     x_ = x0_;
+    endProfiling(gather);
 
     enginePtr->setPositions(&x_);
 
@@ -182,6 +185,7 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
     {
         const scalar dt = time.deltaTValue();
 
+        addProfiling(kick, "cartesianSubCycles::driftAndFluidForces");
         forAll(parcels_, i)
         {
             parcelType& p = *parcels_[i];
@@ -199,6 +203,8 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
             td.muc() = muc_[i];
             p.calc(cloud, td, dt);
         }
+
+        endProfiling(kick);
 
         this->collision().collide();
 
@@ -225,7 +231,10 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
     this->forces().setCalcNonCoupled(false);
 
     td.part() = parcelType::trackingData::tpLinearTrack;
-    CloudType::move(cloud, td, deltaT);
+    {
+        addProfiling(track, "cartesianSubCycles::track");
+        CloudType::move(cloud, td, deltaT);
+    }
 
     this->forces().setCalcCoupled(true);
     this->forces().setCalcNonCoupled(true);
