@@ -443,10 +443,16 @@ void Foam::BinnedCollision<CloudType>::collide()
     if (Pstream::parRun())
     {
         addProfiling(halo, "binnedCollision::halo");
-        exchangeHalo();
-        if (rebuild)
+        // A model without the fast path reads the copies' own positions,
+        // which only the whole exchange sets
+        if (rebuild || !fastPair_)
         {
+            exchangeHalo();
             buildHaloLists();
+        }
+        else
+        {
+            updateHalo();
         }
     }
 

@@ -99,8 +99,10 @@ Description
     - Parallel: at each build every processor's mesh bounds are gathered
       and each parcel within maxInteractionDistance + skin of another
       processor's bounds is listed for it; each sub-step those parcels are
-      sent as halo copies (the parcel with its collision records, as
-      pairCollision refers them) and every processor evaluates its real
+      sent as halo copies (at a build the parcel with its collision
+      records, as pairCollision refers them; between builds, for a
+      fast-path pair model, only their position, velocity and angular
+      momentum) and every processor evaluates its real
       parcels against the halo copies. Both sides of a pair across the
       boundary thus compute the same force (the pair models are exactly
       antisymmetric) and keep their own records. The rebuild decision is
@@ -354,8 +356,13 @@ class BinnedCollision
         //- Parallel: choose the parcels to send at a build
         void buildSendLists();
 
-        //- Parallel: exchange the halo copies of this sub-step
+        //- Parallel: send the halo copies whole, at a build
         void exchangeHalo();
+
+        //- Parallel: between builds, only the copies' state (position,
+        //  velocity, angular momentum): a fast-path pair model reads
+        //  nothing else that changes, nor the copies' records
+        void updateHalo();
 
         //- Parallel: list the real-halo pairs at a build
         void buildHaloLists();

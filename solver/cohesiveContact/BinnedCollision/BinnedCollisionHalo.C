@@ -131,6 +131,68 @@ void Foam::BinnedCollision<CloudType>::exchangeHalo()
 
 
 template<class CloudType>
+void Foam::BinnedCollision<CloudType>::updateHalo()
+{
+    const label myProc = Pstream::myProcNo();
+
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+
+    forAll(sendLists_, proci)
+    {
+        if (proci == myProc)
+        {
+            continue;
+        }
+        const labelList& send = sendLists_[proci];
+        List<vector> state(3*send.size());
+        forAll(send, k)
+        {
+            const parcelType& p = *parcels_[send[k]];
+            state[3*k] = positions_[send[k]];
+            state[3*k + 1] = p.U();
+            state[3*k + 2] = p.angularMomentum();
+        }
+        UOPstream toProc(proci, pBufs);
+        toProc << state;
+    }
+
+    pBufs.finishedSends();
+
+    // The copies arrive in the order of the last whole exchange
+    label h = 0;
+    forAll(sendLists_, proci)
+    {
+        if (proci == myProc)
+        {
+            continue;
+        }
+        UIPstream fromProc(proci, pBufs);
+        const List<vector> state(fromProc);
+        const label n = state.size()/3;
+        if (h + n > halo_.size())
+        {
+            FatalErrorInFunction
+                << "processor " << proci << " sent " << n
+                << " halo states, more than the copies it sent at the build"
+                << abort(FatalError);
+        }
+        for (label k = 0; k < n; ++k, ++h)
+        {
+            haloPositions_[h] = state[3*k];
+            halo_[h].U() = state[3*k + 1];
+            halo_[h].angularMomentum() = state[3*k + 2];
+        }
+    }
+    if (h != halo_.size())
+    {
+        FatalErrorInFunction
+            << "received " << h << " halo states for " << halo_.size()
+            << " halo copies" << abort(FatalError);
+    }
+}
+
+
+template<class CloudType>
 void Foam::BinnedCollision<CloudType>::buildHaloLists()
 {
     const scalar listRangeSqr = sqr(maxInteractionDistance_ + skin_);
