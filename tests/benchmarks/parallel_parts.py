@@ -11,9 +11,11 @@ Method
     or vibrating), with OpenFOAM's profiling switched on in controlDict. The
     solver and the contact engine mark their parts with profiling triggers
     (fbald::moveMesh, fbald::evolveCloud and inside it the sub-cycles' gas
-    values, drift and fluid forces, the pair and wall lists, the halo
-    exchange, the pair and wall contacts, the contact records' expiry and the
-    one track a step; fbald::couplingFields, fbald::UcEqn,
+    values, drift and fluid forces, the engine's parcel gathering, its
+    agreement on a rebuild, the history's return and take, the pair and
+    wall lists (bins, pairs, walls, send lists), the halo exchange, the pair
+    and wall contacts, the contact records' expiry and the one track a step;
+    fbald::couplingFields, fbald::UcEqn,
     fbald::pressureCorrectors), each rank writing its own
     uniform/profiling. A part's cost per step is its total time in a long
     run less that in a short run, over the steps between (start-up drops
@@ -62,9 +64,14 @@ profiling
 #: The parts reported, in the order of a fluid step; "(rest of ...)" rows
 #: are what their parent spends outside the parts listed under it
 CLOUD_PARTS = ("cartesianSubCycles::gasAtParcels", "cartesianSubCycles::driftAndFluidForces",
-               "binnedCollision::lists", "binnedCollision::halo", "binnedCollision::pairs",
-               "binnedCollision::walls", "binnedCollision::records",
+               "binnedCollision::gatherParcels", "binnedCollision::rebuildReduce",
+               "binnedCollision::returnHistory", "binnedCollision::lists",
+               "binnedCollision::halo", "binnedCollision::takeHistory",
+               "binnedCollision::pairs", "binnedCollision::walls", "binnedCollision::records",
                "cartesianSubCycles::track")
+#: Inside binnedCollision::lists (shown, not added to the rests)
+LIST_PARTS = ("binnedCollision::lists::bins", "binnedCollision::lists::pairs",
+              "binnedCollision::lists::walls", "binnedCollision::lists::send")
 STEP_PARTS = ("fbald::moveMesh", "fbald::evolveCloud", "fbald::couplingFields",
               "fbald::UcEqn", "fbald::pressureCorrectors")
 _TRIGGER = re.compile(r'description\s+"([^"]+)";\s*calls\s+(\d+);\s*totalTime\s+([-+.\deE]+);')
@@ -93,12 +100,13 @@ def _is_time(name: str) -> bool:
 
 def parts_of(profile: dict[str, float]) -> dict[str, float]:
     """The reported parts, the cloud's and the step's rests, and the whole."""
-    out = {k: profile.get(k, 0.0) for k in CLOUD_PARTS + STEP_PARTS}
+    out = {k: profile.get(k, 0.0) for k in CLOUD_PARTS + LIST_PARTS + STEP_PARTS}
     out["(rest of the cloud's step)"] = out["fbald::evolveCloud"] - sum(out[k] for k in CLOUD_PARTS)
     return out
 
 
-ORDER = ("fbald::moveMesh", *CLOUD_PARTS, "(rest of the cloud's step)", "fbald::evolveCloud",
+ORDER = ("fbald::moveMesh", *CLOUD_PARTS[:6], *LIST_PARTS, *CLOUD_PARTS[6:],
+         "(rest of the cloud's step)", "fbald::evolveCloud",
          "fbald::couplingFields", "fbald::UcEqn", "fbald::pressureCorrectors",
          "(rest of the fluid step)", "whole step")
 

@@ -403,7 +403,9 @@ void Foam::BinnedCollision<CloudType>::setPositions
 template<class CloudType>
 void Foam::BinnedCollision<CloudType>::collide()
 {
+    addProfiling(gather, "binnedCollision::gatherParcels");
     const bool sameParcels = gatherParcels();
+    endProfiling(gather);
 
     if (historyTaken_ && !sameParcels)
     {
@@ -425,6 +427,7 @@ void Foam::BinnedCollision<CloudType>::collide()
     {
         // Pair lists together (the halo copies follow them); wall lists
         // are local
+        addProfiling(agree, "binnedCollision::rebuildReduce");
         reduce(rebuild, orOp<bool>());
     }
     rebuildWalls = rebuildWalls || rebuild;
@@ -434,6 +437,7 @@ void Foam::BinnedCollision<CloudType>::collide()
         if (rebuild && historyTaken_)
         {
             // The arrays follow the pair list's order
+            addProfiling(ret, "binnedCollision::returnHistory");
             returnHistory();
         }
         addProfiling(lists, "binnedCollision::lists");
@@ -458,6 +462,7 @@ void Foam::BinnedCollision<CloudType>::collide()
 
     if (!historyTaken_ && useFlatHistory())
     {
+        addProfiling(take, "binnedCollision::takeHistory");
         takeHistory();
     }
 

@@ -19,6 +19,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "BinnedCollision.H"
+#include "profiling.H"
 
 #include <algorithm>
 
@@ -60,16 +61,19 @@ void Foam::BinnedCollision<CloudType>::buildLists
         bb.add(point::zero);
     }
     const boundBox parcelBb(bb);
+    addProfiling(bins, "binnedCollision::lists::bins");
     const binGrid grid(bb, binSize_, max(label(64)*nParcels, label(100000)));
     const label nBins = grid.size();
 
     labelList binStart;
     labelList binParcels;
     binnedCollisionDetail::sortIntoBins(grid, positions_, binStart, binParcels);
+    endProfiling(bins);
 
     // Half neighbour list: j > i within the list range
     if (pairs)
     {
+        addProfiling(pairList, "binnedCollision::lists::pairs");
         pairStart_.setSize(nParcels + 1);
         pairNeighbours_.clear();
         forAll(positions_, i)
@@ -127,11 +131,13 @@ void Foam::BinnedCollision<CloudType>::buildLists
 
     if (walls)
     {
+        addProfiling(wallList, "binnedCollision::lists::walls");
         buildWallLists(grid, binStart, binParcels, parcelBb);
     }
 
     if (pairs && Pstream::parRun())
     {
+        addProfiling(sendList, "binnedCollision::lists::send");
         buildSendLists();
     }
 
