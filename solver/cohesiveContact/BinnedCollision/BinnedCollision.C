@@ -19,6 +19,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "BinnedCollision.H"
+#include "profiling.H"
 #include "PairModel.H"
 #include "WallModel.H"
 #include "cyclicPolyPatch.H"
@@ -402,7 +403,9 @@ void Foam::BinnedCollision<CloudType>::setPositions
 template<class CloudType>
 void Foam::BinnedCollision<CloudType>::collide()
 {
+    addProfiling(gather, "binnedCollision::gatherParcels");
     const bool sameParcels = gatherParcels();
+    endProfiling(gather);
 
     if (historyTaken_ && !sameParcels)
     {
@@ -424,6 +427,7 @@ void Foam::BinnedCollision<CloudType>::collide()
     {
         // Pair lists together (the halo copies follow them); wall lists
         // are local
+        addProfiling(agree, "binnedCollision::rebuildReduce");
         reduce(rebuild, orOp<bool>());
     }
     rebuildWalls = rebuildWalls || rebuild;
@@ -433,30 +437,46 @@ void Foam::BinnedCollision<CloudType>::collide()
         if (rebuild && historyTaken_)
         {
             // The arrays follow the pair list's order
+            addProfiling(ret, "binnedCollision::returnHistory");
             returnHistory();
         }
+        addProfiling(lists, "binnedCollision::lists");
         buildLists(rebuild, rebuildWalls);
     }
 
     if (Pstream::parRun())
     {
-        exchangeHalo();
-        if (rebuild)
+        addProfiling(halo, "binnedCollision::halo");
+        // A model without the fast path reads the copies' own positions,
+        // which only the whole exchange sets
+        if (rebuild || !fastPair_)
         {
+            exchangeHalo();
             buildHaloLists();
+        }
+        else
+        {
+            updateHalo();
         }
     }
 
     if (!historyTaken_ && useFlatHistory())
     {
+        addProfiling(take, "binnedCollision::takeHistory");
         takeHistory();
     }
 
-    pairInteraction();
-
-    wallInteraction();
+    {
+        addProfiling(pairs, "binnedCollision::pairs");
+        pairInteraction();
+    }
+    {
+        addProfiling(walls, "binnedCollision::walls");
+        wallInteraction();
+    }
 
     // Contacts not touched this sub-step expire, as in pairCollision
+    addProfiling(records, "binnedCollision::records");
     if (historyTaken_)
     {
         forAll(pairState_, s)
