@@ -384,8 +384,9 @@ def write(rows: list[dict], proj: list[dict], notes: list[str], args) -> None:
                          f"{p['bounded_h']:.1f} | {p['eff_bounded']:.2f} | "
                          f"{p['halo_ratio']:.1f}x | {100 * p['bed_share']:.0f} % |")
         lines += ["", "The cost per particle-DEM-step includes the gas (3000 cells shared by "
-                  f"{args.particles} particles); with 43,000 particles the gas's share is about ten "
-                  "times smaller, so the serial figure is high by that share. A is optimistic "
+                  f"{args.particles} particles); with 43,000 particles the gas's share per "
+                  f"particle is {PAPER['particles'] / args.particles:.1f} times smaller, so the "
+                  "serial figure is high by that share. A is optimistic "
                   "where the ranks get few cells (16 ranks: ~190 cells each, 64: ~47); B is a "
                   "pessimistic bound (all of the 2-rank loss taken as halo work)."]
     (RESULTS / "strong_scaling.md").write_text("\n".join(lines) + "\n")
