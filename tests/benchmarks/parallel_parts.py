@@ -99,7 +99,8 @@ def _is_time(name: str) -> bool:
 
 
 def parts_of(profile: dict[str, float]) -> dict[str, float]:
-    """The reported parts, the cloud's and the step's rests, and the whole."""
+    """The reported parts and the cloud's rest (the step's rest needs the
+    wall time: with_rest)."""
     out = {k: profile.get(k, 0.0) for k in CLOUD_PARTS + LIST_PARTS + STEP_PARTS}
     out["(rest of the cloud's step)"] = out["fbald::evolveCloud"] - sum(out[k] for k in CLOUD_PARTS)
     return out
