@@ -230,11 +230,24 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
     this->forces().setCalcCoupled(false);
     this->forces().setCalcNonCoupled(false);
 
+    // With the forces off there is nothing to integrate along the track:
+    // one segment per cell crossed instead of the cloud's maxCo fractions
+    // (each a barycentric step, an interpolation of the gas and a force
+    // call that changes nothing)
+    cloudSolution& solution = this->solution();
+    dictionary& solutionDict = const_cast<dictionary&>(solution.dict());
+    const scalar maxCo = solution.maxCo();
+    solutionDict.set("maxCo", GREAT);
+    solution.read();
+
     td.part() = parcelType::trackingData::tpLinearTrack;
     {
         addProfiling(track, "cartesianSubCycles::track");
         CloudType::move(cloud, td, deltaT);
     }
+
+    solutionDict.set("maxCo", maxCo);
+    solution.read();
 
     this->forces().setCalcCoupled(true);
     this->forces().setCalcNonCoupled(true);

@@ -37,11 +37,13 @@ Description
       - the parcel is then tracked once from its start to its end position
         (patch interactions, escapes and processor transfers as upstream),
         with the forces switched off and the displacement over the step as
-        its velocity; its true velocity waits in UTurb, which nothing reads
-        without a dispersion model.
+        its velocity, in one segment per cell crossed (with nothing to
+        integrate, the cloud's maxCo, which splits upstream's tracks into
+        force steps, is lifted for it); its true velocity waits in UTurb,
+        which nothing reads without a dispersion model.
 
     The gas is interpolated at the start-of-step position: a parcel moves a
-    small part of a cell per fluid step (the cloud's maxCo). It needs the
+    small part of a cell per fluid step. It needs the
     contact models that take Cartesian positions (pairHertzMindlinJKR,
     wallHertzMindlin) inside binnedCollision, and no dispersion model;
     otherwise, or with one sub-cycle, the cloud moves as upstream.
