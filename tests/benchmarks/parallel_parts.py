@@ -50,6 +50,7 @@ sys.path.insert(0, str(HERE.parents[1]))
 
 import strong_scaling as ss  # noqa: E402
 from fbald.foam import foam_env  # noqa: E402
+from fbald.post import readers  # noqa: E402
 
 RESULTS = HERE / "results"
 PROFILING = """
@@ -80,22 +81,13 @@ _TRIGGER = re.compile(r'description\s+"([^"]+)";\s*calls\s+(\d+);\s*totalTime\s+
 def read_profile(folder: Path) -> dict[str, float]:
     """Total seconds per trigger description in the latest written time's
     uniform/profiling of a case or processor folder."""
-    times = sorted((p for p in folder.iterdir() if p.is_dir() and _is_time(p.name)),
-                   key=lambda p: float(p.name))
-    path = times[-1] / "uniform" / "profiling"
+    path = folder / readers.times(folder)[-1] / "uniform" / "profiling"
     if not path.is_file():
         raise RuntimeError(f"{path}: no profiling written (profiling active in controlDict?)")
     out: dict[str, float] = {}
     for desc, _calls, total in _TRIGGER.findall(path.read_text()):
         out[desc] = out.get(desc, 0.0) + float(total)
     return out
-
-
-def _is_time(name: str) -> bool:
-    try:
-        return float(name) > 0
-    except ValueError:
-        return False
 
 
 def parts_of(profile: dict[str, float]) -> dict[str, float]:
