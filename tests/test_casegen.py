@@ -42,7 +42,7 @@ def test_committed_cases_are_regenerated_byte_for_byte(tmp_path):
 def test_rules(tmp_path, fidelity):
     generate(fidelity, cases_dir=tmp_path)
     lib = casegen.load_library()
-    start = {"smoke": 1e-4, "quick": 1e-3, "study": 0.06, "paper": 0.5}[fidelity]
+    start = {"smoke": 1e-4, "quick": 1e-3, "study": 0.12, "paper": 0.5}[fidelity]
     for name in NAMES:
         p = read_parameters(tmp_path / name)
         f = {"base": 20e3}.get(name) or float(name[1:3]) * 1e3
@@ -56,7 +56,7 @@ def test_rules(tmp_path, fidelity):
         assert p["gasModel"] == ("incompressible" if a == 0 else "barotropic")
         assert p["vibrationStart"] == pytest.approx(start)
         periods = lib["fidelity"][fidelity].get("vibrationPeriods")
-        end = {"study": 0.09}.get(fidelity, 0.7) if periods is None else start + periods / f
+        end = {"study": 0.15}.get(fidelity, 0.7) if periods is None else start + periods / f
         assert p["endTime"] == pytest.approx(end, rel=1e-9)
     if fidelity == "paper":
         p = read_parameters(tmp_path / "f20kHz_A20um")
@@ -76,7 +76,7 @@ def test_study_seeds_share_their_own_fluidization(tmp_path):
         assert (one["packingSeed"], two["packingSeed"]) == (1, 2)
         assert {k for k in one if one[k] != two[k]} == {"packingSeed"}
     assert shared.source(tmp_path / "f20kHz_A20um_seed2") == (tmp_path / "base_seed2",
-                                                             pytest.approx(0.06))
+                                                             pytest.approx(0.12))
     assert shared.source(tmp_path / "f20kHz_A20um")[0] == tmp_path / "base"
     assert shared.source(tmp_path / "base_seed2") is None
     p = read_parameters(tmp_path / "f20kHz_A20um")
