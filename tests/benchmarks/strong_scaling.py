@@ -87,6 +87,9 @@ SERIAL_COST = "cpu_per_particle_dem_step"
 # The paper case (templates/library.toml, fidelity.paper)
 PAPER = dict(particles=43_000, end=0.7, vibration_start=0.5, dt=DT,
              cells=(15, 2, 100), bed_cells_z=14)
+#: The paper library's vibrating cases (templates/library.toml: 10/20/40 kHz
+#: at 20 um, 10 and 30 um at 20 kHz)
+LIBRARY_VIBRATING = 5
 
 
 def make_case(root: Path, config: str, particles: int, nprocs: int, steps: int) -> Path:
@@ -284,6 +287,12 @@ def project(rows: list[dict]) -> tuple[list[dict], list[str]]:
         # (moveMesh.H), so the fluidization before it costs a static step
         "vibrating case (static mesh to 0.5 s, vibrating to 0.7 s)":
             [("static", steps_total - steps_vib), ("vibrating", steps_vib)],
+        # fbald run starts a vibrating case from the base's state at 0.5 s
+        "vibrating case from the shared fluidized state (0.5-0.7 s)":
+            [("vibrating", steps_vib)],
+        # the library's six cases, each on all the cores in turn
+        f"library: base, then {LIBRARY_VIBRATING} vibrating cases from its state":
+            [("static", steps_total), ("vibrating", LIBRARY_VIBRATING * steps_vib)],
     }
     for case, parts in phases.items():
         if not all((c, 1) in by and (c, 2) in by for c, _ in parts):
@@ -327,7 +336,7 @@ def write(rows: list[dict], proj: list[dict], notes: list[str], args) -> None:
         w.writerows(rows)
     by = {(r["config"], r["ranks"]): r for r in rows}
     lines = ["# Strong scaling (strong_scaling.py)", "",
-             f"The paper's box and mesh (15 x 2 x 100 cells), {args.particles} packed particles, "
+             f"The paper's box and mesh (15 x 2 x 100 cells), {rows[0]['particles']} packed particles, "
              f"deltaT {DT:g} s, binnedCollision, JKR; per fluid step from the difference of a "
              "long and a short run (steps in the table). This 2-core machine is shared: a "
              "round (one run pair per rank count, in turn) is clean when other work used under "
@@ -384,8 +393,8 @@ def write(rows: list[dict], proj: list[dict], notes: list[str], args) -> None:
                          f"{p['bounded_h']:.1f} | {p['eff_bounded']:.2f} | "
                          f"{p['halo_ratio']:.1f}x | {100 * p['bed_share']:.0f} % |")
         lines += ["", "The cost per particle-DEM-step includes the gas (3000 cells shared by "
-                  f"{args.particles} particles); with 43,000 particles the gas's share per "
-                  f"particle is {PAPER['particles'] / args.particles:.1f} times smaller, so the "
+                  f"{rows[0]['particles']} particles); with 43,000 particles the gas's share per "
+                  f"particle is {PAPER['particles'] / rows[0]['particles']:.1f} times smaller, so the "
                   "serial figure is high by that share. A is optimistic "
                   "where the ranks get few cells (16 ranks: ~190 cells each, 64: ~47); B is a "
                   "pessimistic bound (all of the 2-rank loss taken as halo work)."]
