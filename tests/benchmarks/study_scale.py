@@ -6,7 +6,7 @@
 Method
     The study fidelity's base and 20 kHz / 20 um cases (templates/
     library.toml: the paper's gas, particles, cross-section and column;
-    the wall from the fluidized bed of the base at 60 ms, vibrated 30 ms)
+    the wall from the base's fluidized bed at the fidelity's vibrationStart)
     with other particle counts at the same cross-section, so the bed's
     height scales with the count. Each count runs as the study does (the
     vibrating case from its base's state, fbald run), cases side by side
@@ -41,7 +41,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT))
 
-from fbald import results  # noqa: E402
+from fbald import casegen, results  # noqa: E402
 from fbald.post import claims  # noqa: E402
 from fbald.post.case import analyse  # noqa: E402
 
@@ -179,8 +179,11 @@ def write(rows: list[dict], spread: dict) -> None:
     head = ["particles", "case", "CPU (s)", "steady from (s)"]
     for _, label, _ in METRICS:
         head += [label, f"{label} − 8000"]
+    study = casegen.load_library()["fidelity"]["study"]
+    t0, t1 = float(study["vibrationStart"]), float(study["endTime"])
     out = ["# The study's bed height against its error (study_scale.py)", "",
-           "Study fidelity (3 x 0.4 x 20 mm, 800 Pa, fluidized 60 ms, vibrated 30 ms) with other "
+           f"Study fidelity (3 x 0.4 x 20 mm, 800 Pa, fluidized {1e3 * t0:g} ms, "
+           f"vibrated {1e3 * (t1 - t0):g} ms) with other "
            "particle counts at the same cross-section; 8000 is the study's own count "
            "(results/study/, packing seed 1); each value a window mean ± its standard error. "
            "Noise floor: the study's two packing seeds differ by "
