@@ -32,10 +32,8 @@ from __future__ import annotations
 import argparse
 import csv
 import re
-import resource
 import shutil
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
@@ -49,7 +47,8 @@ sys.path.insert(0, str(HERE))
 from fbald import casegen  # noqa: E402
 from fbald.foam import foam_env, run_app  # noqa: E402
 from fbald.parameters import read_parameters, set_parameters  # noqa: E402
-from strong_scaling import PAPER, SERIAL_COST, busy_seconds, read_rows  # noqa: E402
+from strong_scaling import (PAPER, SERIAL_COST, fresh, read_rows,  # noqa: E402
+                            timed_solver)
 
 RESULTS = HERE / "results"
 SOLVER = "ultrasonicDPMFoam"
@@ -78,26 +77,12 @@ def blocks(values: list[float], skip: int, block: int) -> list[float]:
 
 def solver_run(case: Path, env: dict, skip: int, block: int) -> dict | str:
     """One solver run from t = 0: its per-step costs, or what went wrong."""
-    for t in case.iterdir():
-        try:
-            if t.is_dir() and float(t.name) > 0:
-                shutil.rmtree(t)
-        except ValueError:
-            pass
-    shutil.rmtree(case / "postProcessing", ignore_errors=True)
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    busy0 = busy_seconds()
-    t0 = time.perf_counter()
-    with open(case / f"log.{SOLVER}", "wb") as logf:
-        rc = subprocess.run([SOLVER], cwd=case, stdout=logf, stderr=subprocess.STDOUT,
-                            env=env).returncode
-    wall = time.perf_counter() - t0
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu_all = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    text = (case / f"log.{SOLVER}").read_text(errors="replace")
-    if rc != 0 or "FOAM FATAL" in text:
-        return f"{SOLVER} exited {rc}:\n" + "\n".join(text.splitlines()[-20:])
-    cpu, clock, subs = step_times(text)
+    fresh(case, 1)
+    try:
+        wall, _, others = timed_solver(case, 1, env)
+    except RuntimeError as err:
+        return str(err)
+    cpu, clock, subs = step_times((case / f"log.{SOLVER}").read_text(errors="replace"))
     steps = len(clock)
     if steps < skip + 2 * block:
         return (f"{steps} steps: need at least {skip + 2 * block} (--skip + 2 --block): "
@@ -106,7 +91,7 @@ def solver_run(case: Path, env: dict, skip: int, block: int) -> dict | str:
     return dict(steps=steps, blocks=cpu_blocks, cpu=statistics.median(cpu_blocks),
                 wall=(clock[-1] - clock[skip]) / (steps - 1 - skip),
                 sub=statistics.mean(subs[skip:]) if len(subs) > skip else float("nan"),
-                solver_wall=wall, others=max(0.0, busy_seconds() - busy0 - cpu_all) / wall)
+                solver_wall=wall, others=others)
 
 
 def main() -> int:
