@@ -115,9 +115,9 @@ def coupled_case(dest: Path, n: int) -> Path:
                         f" (0 {ly:g} {lz:g})")
     text = text.replace("(4 2 2) simpleGrading", "({} {} {}) simpleGrading".format(*CELLS))
     bm.write_text(text)
-    # the case has no inlet, wall motion or caseParameters, so the cloud
-    # health guard's default reference speed is 0: give it a limit far above
-    # a settling bed's millimetres per second
+    # the case has no fixed inlet speed, no vibrating wall and a gas gravity
+    # of zero (constant/g), so the cloud health guard's default reference
+    # speed is 0: give it a limit far above a settling bed's mm/s
     cd = dest / "system" / "controlDict"
     cd.write_text(cd.read_text().rstrip() + "\n\nmaxParticleSpeed 1;\n")
     dm = dest / "constant" / "dynamicMeshDict"

@@ -47,12 +47,10 @@ sys.path.insert(0, str(HERE))
 from fbald import casegen  # noqa: E402
 from fbald.foam import foam_env, run_app  # noqa: E402
 from fbald.parameters import read_parameters, set_parameters  # noqa: E402
-from strong_scaling import (PAPER, SERIAL_COST, fresh, read_rows,  # noqa: E402
+from strong_scaling import (PAPER, SERIAL_COST, SOLVER, fresh, read_rows,  # noqa: E402
                             timed_solver)
 
 RESULTS = HERE / "results"
-SOLVER = "ultrasonicDPMFoam"
-_STEP = re.compile(r"^Time = (\S+)\s*$", re.M)
 _CLOCK = re.compile(r"^ExecutionTime = (\S+) s\s+ClockTime = (\S+) s", re.M)
 _SUB = re.compile(r"^DEM step: .*\((\d+) sub-cycles\)", re.M)
 
@@ -75,18 +73,16 @@ def blocks(values: list[float], skip: int, block: int) -> list[float]:
     return out
 
 
-def solver_run(case: Path, env: dict, skip: int, block: int) -> dict | str:
-    """One solver run from t = 0: its per-step costs, or what went wrong."""
+def solver_run(case: Path, env: dict, skip: int, block: int) -> dict:
+    """One solver run from t = 0 and its per-step costs. RuntimeError if the
+    solver fails (timed_solver), ValueError if it ran too few steps."""
     fresh(case, 1)
-    try:
-        wall, _, others = timed_solver(case, 1, env)
-    except RuntimeError as err:
-        return str(err)
+    wall, _, others = timed_solver(case, 1, env)
     cpu, clock, subs = step_times((case / f"log.{SOLVER}").read_text(errors="replace"))
     steps = len(clock)
     if steps < skip + 2 * block:
-        return (f"{steps} steps: need at least {skip + 2 * block} (--skip + 2 --block): "
-                f"raise --end")
+        raise ValueError(f"{steps} steps: need at least {skip + 2 * block} "
+                         f"(--skip + 2 --block): raise --end")
     cpu_blocks = blocks(cpu, skip, block)
     return dict(steps=steps, blocks=cpu_blocks, cpu=statistics.median(cpu_blocks),
                 wall=(clock[-1] - clock[skip]) / (steps - 1 - skip),
@@ -132,11 +128,11 @@ def main() -> int:
             print(f"paper_first_ms: run {k + 1}/{args.repeats}: {SOLVER} on {n} particles to "
                   f"{args.end:g} s ({round(args.end / dt)} steps), log {case}/log.{SOLVER}",
                   file=sys.stderr, flush=True)
-            got = solver_run(case, env, args.skip, args.block)
-            if isinstance(got, str):
-                print(f"paper_first_ms: {got}", file=sys.stderr)
-                return 1 if "exited" in got else 2
-            runs.append(got)
+            try:
+                runs.append(solver_run(case, env, args.skip, args.block))
+            except (RuntimeError, ValueError) as err:
+                print(f"paper_first_ms: {err}", file=sys.stderr)
+                return 2 if isinstance(err, ValueError) else 1
         sub = statistics.median(r["sub"] for r in runs)
         projected = ref[SERIAL_COST] * n * sub
         projected_ref = ref[SERIAL_COST] * n * ref["sub_cycles"]
