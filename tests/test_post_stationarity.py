@@ -2,10 +2,10 @@
 # This file is part of fbald (GNU General Public License v3 or later, LICENSE).
 """fbald.post.stationarity on signals whose answer is known from the
 statistics of the test itself: white noise (its batch means independent and
-normal, so the t-test's false-alarm rate is exactly 5 %), a linear drift of
-many standard errors, and exponential relaxations whose tail falls below
-the noise after a known number of time constants, one of them over within
-the first tenth of the window."""
+normal, so each test's false-alarm rate is its level), a linear drift of
+many standard errors, exponential relaxations whose tail falls below the
+noise after a known number of time constants, one of them over within the
+first tenth of the window, and a bed that rises and falls again."""
 import math
 
 import numpy as np
@@ -23,7 +23,7 @@ def noise(seed, n=N):
 
 def test_white_noise_is_steady_but_for_the_tests_own_5_percent():
     """400 independent white-noise windows: the fraction called unsteady is
-    the tests' level, 2.5 % each, under 5 % together: bounds 1-8 %
+    the tests' level, 5/3 % each, under 5 % together: bounds 1-8 %
     (binomial sd 1.1 %)."""
     t = np.linspace(0, T, N)
     alarms = sum(not st.check(t, noise(seed)).steady for seed in range(400))
@@ -72,6 +72,43 @@ def test_a_transient_inside_the_first_tenth_is_seen():
             assert not st.check(t, y).steady
             since = st.steady_since(t, y)
             assert since is not None and 2 * tau < since < 8 * tau, (tau, seed, since / tau)
+
+
+def test_independence_level_is_von_neumanns():
+    """The independence test's critical value is the upper 5/3 % point of
+    von Neumann's C for 10 independent normal means. C has mean 0 and
+    variance (k - 2) / (k^2 - 1) = 8/99 (von Neumann 1941, Young 1941); its
+    distribution is a little lighter-tailed than the normal's, whose 5/3 %
+    point 2.128 sd = 0.605 bounds it from above."""
+    c = st.independence_crit(10)
+    sd = math.sqrt(8 / 99)
+    assert 0.55 < c < 2.128 * sd
+    means = np.random.default_rng(5).normal(size=(20000, 10))
+    cs = st.von_neumann(means)
+    assert cs.mean() == pytest.approx(0.0, abs=0.01)
+    assert cs.std() == pytest.approx(sd, rel=0.02)
+    assert (cs > c).mean() == pytest.approx(st.LEVEL, abs=0.004)
+
+
+def test_a_bed_that_rises_and_falls_again_is_not_steady():
+    """y = 2 sin(pi t / T) + unit noise, 1000 samples: a bed that rises and
+    falls back within the window. The fitted line stays flat (the hump is
+    symmetric) and the start-up test's error comes from the tail's own
+    swing: its head mean 2 (1 - cos(pi/10)) / (pi/10) = 0.31 less the tail's
+    4/pi = 1.27 is about 2 of its standard errors, both pass. The batch
+    means follow 2 sin(pi t_i) (t_i the batch centres, each mean over its
+    batch: 2 sin(pi t_i) sinc(1/20)), whose von Neumann C is 1 less
+    sum (m_(i+1) - m_i)^2 / (2 sum (m_i - m)^2) = 0.79: not independent."""
+    t = np.linspace(0, T, N)
+    centres = (np.arange(10) + 0.5) / 10
+    m = 2 * np.sin(np.pi * centres) * np.sin(np.pi / 20) / (np.pi / 20)
+    c_hump = 1 - (np.diff(m) ** 2).sum() / (2 * ((m - m.mean()) ** 2).sum())
+    assert c_hump == pytest.approx(0.79, abs=0.01)
+    for seed in range(50):
+        v = st.check(t, 2 * np.sin(np.pi * t / T) + noise(seed))
+        assert abs(v.trend) <= st.T_CRIT * v.error and abs(v.start_z) <= st.T_CRIT
+        assert v.independence == pytest.approx(c_hump, abs=0.1)
+        assert not v.steady
 
 
 def test_steady_signal_is_steady_from_the_start_and_drift_never():

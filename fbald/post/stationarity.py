@@ -4,8 +4,9 @@
 
 A window of a signal (pressure drop, bed height, mean coordination number)
 is split into consecutive batches, each longer than the signal's
-fluctuations, so that the batch means are nearly independent. Two tests,
-each at 2.5 % so that a steady signal fails either at most 5 % of the time:
+fluctuations, so that the batch means are nearly independent. Three tests,
+each at 5/3 % so that a steady signal fails any of them at most 5 % of the
+time:
 
 - drift: a straight line fitted to the batch means; its change over the
   window must be inside ``T_CRIT`` of its own standard error (two-sided
@@ -17,23 +18,34 @@ each at 2.5 % so that a steady signal fails either at most 5 % of the time:
   the null hypothesis has, so that a transient inside the first tenth
   does not hide itself by inflating its own error. A transient that has
   died within the first batches bends the line without tilting it, and
-  this sees it.
+  this sees it;
+- independence (von Neumann's ratio of the batch means): the mean square
+  of successive differences against twice their variance, C = 1 - that
+  ratio, is near 0 for independent means and near 1 for means that move
+  smoothly. A bed that rises and falls again inside the window neither
+  tilts the line (it bends it) nor survives the start-up test's error,
+  which its own swing inflates; this sees it, and it sees a signal whose
+  correlation time is longer than a batch, whose batch-means errors would
+  be too small.
 
 ``steady_since`` moves the window's start forward until the rest of the
 signal passes both.
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
 BATCHES = 10
-#: Two-sided 2.5 % point of Student's t with 8 degrees of freedom: the
+#: Each test's level: the three together at most 5 %
+LEVEL = 0.05 / 3
+#: Two-sided 5/3 % point of Student's t with 8 degrees of freedom: the
 #: drift test's BATCHES - 2 (the start-up test's 9, from 10 batch means,
-#: is a little under it: 2.69)
-T_CRIT = 2.752
+#: is a little under it: 2.93)
+T_CRIT = 3.016
 
 
 @dataclass
@@ -45,6 +57,27 @@ class Verdict:
     start_z: float    # that shift over its standard error
     mean: float       # the window's mean
     mean_error: float  # batch-means standard error of the mean
+    independence: float = 0.0  # von Neumann's C of the batch means
+    independence_crit: float = math.inf  # its upper LEVEL point
+
+
+@functools.lru_cache(maxsize=None)
+def independence_crit(batches: int) -> float:
+    """The upper LEVEL point of von Neumann's C for ``batches`` independent
+    normal means, from 400,000 draws of them (seeded: the same number every
+    run; its sampling error about 0.002; for 10 means 0.583, where the
+    normal approximation, sd sqrt((k - 2) / (k^2 - 1)), gives 0.605)."""
+    m = np.random.default_rng(1941).normal(size=(400_000, batches))
+    return float(np.quantile(von_neumann(m), 1.0 - LEVEL))
+
+
+def von_neumann(means: np.ndarray) -> np.ndarray:
+    """C = 1 - sum of squared successive differences / (2 sum of squared
+    deviations), along the last axis."""
+    d = (np.diff(means, axis=-1) ** 2).sum(axis=-1)
+    v = ((means - means.mean(axis=-1, keepdims=True)) ** 2).sum(axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(v > 0, 1.0 - d / (2.0 * v), 0.0)
 
 
 def batch_means(t: np.ndarray, y: np.ndarray, batches: int = BATCHES):
@@ -77,8 +110,10 @@ def check(t, y, batches: int = BATCHES) -> Verdict:
     means = np.array([b.mean() for b in np.array_split(tail, batches)])
     se = math.sqrt(means.var(ddof=1) * (len(tail) / batches / len(head) + 1 / batches))
     z = shift / se if se > 0 else (0.0 if shift == 0 else math.inf)
-    steady = abs(trend) <= T_CRIT * error and abs(z) <= T_CRIT
-    return Verdict(steady, trend, error, shift, z, float(y.mean()), standard_error(yb))
+    c, c_crit = float(von_neumann(yb)), independence_crit(batches)
+    steady = abs(trend) <= T_CRIT * error and abs(z) <= T_CRIT and c <= c_crit
+    return Verdict(steady, trend, error, shift, z, float(y.mean()), standard_error(yb),
+                   c, c_crit)
 
 
 def standard_error(means: np.ndarray) -> float:
