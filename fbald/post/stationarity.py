@@ -29,7 +29,7 @@ time:
   be too small.
 
 ``steady_since`` moves the window's start forward until the rest of the
-signal passes both.
+signal passes all three.
 """
 from __future__ import annotations
 
@@ -57,8 +57,8 @@ class Verdict:
     start_z: float    # that shift over its standard error
     mean: float       # the window's mean
     mean_error: float  # batch-means standard error of the mean
-    independence: float = 0.0  # von Neumann's C of the batch means
-    independence_crit: float = math.inf  # its upper LEVEL point
+    independence: float  # von Neumann's C of the batch means
+    independence_crit: float  # its upper LEVEL point
 
 
 @functools.lru_cache(maxsize=None)

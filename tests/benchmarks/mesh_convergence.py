@@ -86,12 +86,8 @@ def window_statistics(folder: Path, start: float) -> dict:
     snaps = {k: [] for k in STATS[1:]}
     times = [t for t in readers.cloud_times(folder) if start - 1e-12 <= float(t) <= end]
     for time in times:
-        cl, snap = cloud_snapshot(folder, time, sep)
-        cn, sizes = snap["cn"], snap["sizes"]
-        snaps["bed_height"].append(2 * float(np.median(cl.particles["z"])))
-        snaps["mean_cn"].append(float(cn.mean()))
-        snaps["p_cn0"].append(float((cn == 0).mean()))
-        snaps["mean_agglomerate"].append(len(cn) / max(len(sizes), 1))
+        for k, v in snapshot_statistics(folder, time, sep).items():
+            snaps[k].append(v)
     for k, v in snaps.items():
         v = np.asarray(v)
         out[k] = float(v.mean()) if len(v) else math.nan
@@ -105,6 +101,17 @@ def window_statistics(folder: Path, start: float) -> dict:
     return out
 
 
+def snapshot_statistics(folder: Path, time: str, sep: float) -> dict:
+    """The particle statistics of one written cloud time: the bed height
+    (twice the median particle height, m), mean CN, P(CN=0) and the mean
+    agglomerate size (particles over agglomerates)."""
+    cl, snap = cloud_snapshot(folder, time, sep)
+    cn, sizes = snap["cn"], snap["sizes"]
+    return {"bed_height": 2 * float(np.median(cl.particles["z"])),
+            "mean_cn": float(cn.mean()), "p_cn0": float((cn == 0).mean()),
+            "mean_agglomerate": len(cn) / max(len(sizes), 1)}
+
+
 def mesh_for(cells_per_d: float, base: dict) -> dict:
     """Cell counts for cells of about cells_per_d particle diameters."""
     d = base["dParticle"]
@@ -116,12 +123,14 @@ def mesh_for(cells_per_d: float, base: dict) -> dict:
 
 
 def points(bed: str, cells: list[float], bandwidth: float, settings: tuple,
-           none_down_to: float = 0) -> list[Point]:
+           none_down_to: float = 0, protocol: dict | None = None) -> list[Point]:
+    """The sweep's points; ``protocol`` (default PROTOCOL[bed]) sets the
+    fluidization span, the write interval and the vacancies."""
     base = bed_parameters(bed, {})
     out = []
     for smoothing in settings:
         finest = min(c for c in cells if smoothing != "none" or c >= none_down_to)
-        proto = {k: v for k, v in PROTOCOL[bed].items() if k != "window"}
+        proto = {k: v for k, v in (protocol or PROTOCOL[bed]).items() if k != "window"}
         extra = {"couplingSmoothing": smoothing, **proto}
         if smoothing == "diffusion":
             extra["smoothingBandwidth"] = bandwidth

@@ -39,7 +39,6 @@ from sweep_runs import run_sweep  # noqa: E402
 
 from fbald.parameters import read_parameters  # noqa: E402
 from fbald.post import readers, stationarity  # noqa: E402
-from fbald.post.case import cloud_snapshot  # noqa: E402
 from fbald.post.contacts import separation_overlap_of  # noqa: E402
 
 RESULTS = HERE / "results"
@@ -50,9 +49,8 @@ BIN = 2e-3
 
 def run(span: float, cells: float, seed: int, bandwidth: float) -> Path:
     """The quick bed fluidized for ``span`` on cells of ``cells`` d; its folder."""
-    mc.PROTOCOL["quick"] = dict(vibrationStart=span, writeInterval=2e-4,
-                                packingVacancies=0.05, window=span / 2)
-    pts = [p for p in mc.points("quick", [cells], bandwidth, ("diffusion",))
+    protocol = dict(vibrationStart=span, writeInterval=2e-4, packingVacancies=0.05)
+    pts = [p for p in mc.points("quick", [cells], bandwidth, ("diffusion",), protocol=protocol)
            if p.params["packingSeed"] == seed]
     scratch = Path(tempfile.mkdtemp(prefix="quick_bed_span_"))
     row = run_sweep("quick", scratch, pts, keep=True, progress=lambda s: print(s, flush=True),
@@ -71,13 +69,10 @@ def series(folder: Path) -> dict:
     for t in readers.cloud_times(folder):
         if float(t) > p["vibrationStart"] + 1e-12:
             continue
-        cl, snap = cloud_snapshot(folder, t, sep)
-        cn = snap["cn"]
         out["time"].append(float(t))
-        out["bed_height"].append(2e3 * float(np.median(cl.particles["z"])))
-        out["mean_cn"].append(float(cn.mean()))
-        out["p_cn0"].append(float((cn == 0).mean()))
-        out["mean_agglomerate"].append(len(cn) / max(len(snap["sizes"]), 1))
+        for k, v in mc.snapshot_statistics(folder, t, sep).items():
+            out[k].append(v)
+    out["bed_height"] = [1e3 * h for h in out["bed_height"]]
     return {k: np.asarray(v) for k, v in out.items()}
 
 
