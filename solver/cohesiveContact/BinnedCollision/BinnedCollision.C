@@ -25,7 +25,6 @@ License
 #include "cyclicPolyPatch.H"
 #include "processorPolyPatch.H"
 #include "contactCoeffs.H"
-#include "collisionRecordsInPlace.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -71,10 +70,10 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
         parcelI_.setSize(n);
     }
 
-    auto take = [&](parcelType& p, const label i, const label k)
+    auto take = [&](parcelType& p, const label i)
     {
         positions_[i] =
-            externalPositions_ ? (*externalPositions_)[k] : p.position();
+            externalPositions_ ? (*externalPositions_)[i] : p.position();
         p.f() = Zero;
         p.torque() = Zero;
         if (flat)
@@ -87,39 +86,34 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
         }
     };
 
-    // Cloud order k, the engine's order engineIndex_[k]
-    label k = 0;
+    label i = 0;
     if (same)
     {
         for (parcelType& p : this->owner())
         {
-            const label i = engineIndex_[k];
             if (parcels_[i] != &p || origIds_[i] != p.origId())
             {
                 same = false;
                 break;
             }
-            take(p, i, k);
-            ++k;
+            take(p, i);
+            ++i;
         }
     }
 
     if (!same)
     {
-        arraysMatchRecords_ = false;
         parcels_.setSize(n);
         origIds_.setSize(n);
         positions_.setSize(n);
-        engineIndex_.setSize(n);
 
-        k = 0;
+        i = 0;
         for (parcelType& p : this->owner())
         {
-            engineIndex_[k] = k;
-            parcels_[k] = &p;
-            origIds_[k] = p.origId();
-            take(p, k, k);
-            ++k;
+            parcels_[i] = &p;
+            origIds_[i] = p.origId();
+            take(p, i);
+            ++i;
         }
     }
 
@@ -212,7 +206,6 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
         this->coeffDict().template lookupOrDefault<bool>("flatHistory", true)
     ),
     historyTaken_(false),
-    arraysMatchRecords_(false),
     valid_(false),
     nSteps_(0),
     nBuilds_(0),
@@ -325,7 +318,6 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     particleWall_(cm.particleWall_),
     flatHistoryEnabled_(cm.flatHistoryEnabled_),
     historyTaken_(false),
-    arraysMatchRecords_(false),
     valid_(false),
     nSteps_(0),
     nBuilds_(0),
@@ -503,10 +495,11 @@ void Foam::BinnedCollision<CloudType>::collide()
     }
     for (parcelType& p : this->owner())
     {
-        collisionRecordList& records = p.collisionRecords();
+        collisionRecordList& records =
+            p.collisionRecords();
         if (records.pairRecords().size() || records.wallRecords().size())
         {
-            collisionRecordsInPlace::expire(records);
+            records.update();
         }
     }
 
