@@ -25,6 +25,7 @@ License
 #include "cyclicPolyPatch.H"
 #include "processorPolyPatch.H"
 #include "contactCoeffs.H"
+#include "collisionRecordsInPlace.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -70,10 +71,10 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
         parcelI_.setSize(n);
     }
 
-    auto take = [&](parcelType& p, const label i)
+    auto take = [&](parcelType& p, const label i, const label k)
     {
         positions_[i] =
-            externalPositions_ ? (*externalPositions_)[i] : p.position();
+            externalPositions_ ? (*externalPositions_)[k] : p.position();
         p.f() = Zero;
         p.torque() = Zero;
         if (flat)
@@ -86,34 +87,39 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
         }
     };
 
-    label i = 0;
+    // Cloud order k, the engine's order engineIndex_[k]
+    label k = 0;
     if (same)
     {
         for (parcelType& p : this->owner())
         {
+            const label i = engineIndex_[k];
             if (parcels_[i] != &p || origIds_[i] != p.origId())
             {
                 same = false;
                 break;
             }
-            take(p, i);
-            ++i;
+            take(p, i, k);
+            ++k;
         }
     }
 
     if (!same)
     {
+        arraysMatchRecords_ = false;
         parcels_.setSize(n);
         origIds_.setSize(n);
         positions_.setSize(n);
+        engineIndex_.setSize(n);
 
-        i = 0;
+        k = 0;
         for (parcelType& p : this->owner())
         {
-            parcels_[i] = &p;
-            origIds_[i] = p.origId();
-            take(p, i);
-            ++i;
+            engineIndex_[k] = k;
+            parcels_[k] = &p;
+            origIds_[k] = p.origId();
+            take(p, k, k);
+            ++k;
         }
     }
 
@@ -206,6 +212,7 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
         this->coeffDict().template lookupOrDefault<bool>("flatHistory", true)
     ),
     historyTaken_(false),
+    arraysMatchRecords_(false),
     valid_(false),
     nSteps_(0),
     nBuilds_(0),
@@ -318,6 +325,7 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     particleWall_(cm.particleWall_),
     flatHistoryEnabled_(cm.flatHistoryEnabled_),
     historyTaken_(false),
+    arraysMatchRecords_(false),
     valid_(false),
     nSteps_(0),
     nBuilds_(0),
@@ -495,11 +503,10 @@ void Foam::BinnedCollision<CloudType>::collide()
     }
     for (parcelType& p : this->owner())
     {
-        collisionRecordList& records =
-            p.collisionRecords();
+        collisionRecordList& records = p.collisionRecords();
         if (records.pairRecords().size() || records.wallRecords().size())
         {
-            records.update();
+            collisionRecordsInPlace::expire(records);
         }
     }
 

@@ -81,7 +81,13 @@ Description
       records into arrays in neighbour-list order once a fluid step (and
       after a list build), used and expired there sub-step by sub-step by
       the same rules, and written back at the end of the fluid step
-      (before a list build): no record search inside the sub-cycles. The
+      (before a list build): no record search inside the sub-cycles. When
+      the next fluid step has the same parcels in the same order and no
+      list build came between, the arrays are kept as they were written
+      back (the records they wrote expire untouched after the first
+      sub-step), so only a build or a change of parcels reads the records.
+      The parcels' arrays are kept in bin order (sorted at each pair-list
+      build), so that the neighbours of a parcel lie near it in memory. The
       pair model then takes the whole list in one call
       (CartesianPairModel::evaluatePairs) over the parcels' velocities,
       spins, radii, masses and inertias, gathered into arrays in the
@@ -235,10 +241,15 @@ class BinnedCollision
         List<vector> patchVelocity_;
         scalarList patchEnvelope_;
 
-        //- The parcels, their origIds and positions this sub-step
+        //- The parcels, their origIds and positions this sub-step, in the
+        //  engine's order (bin by bin since the last pair-list build, so
+        //  that a parcel's neighbours lie near it in the arrays)
         DynamicList<parcelType*> parcels_;
         DynamicList<label> origIds_;
         DynamicList<point> positions_;
+
+        //- The engine's index of each parcel, in cloud order
+        DynamicList<label> engineIndex_;
 
         //- Positions at the last build of the pair and of the wall lists
         DynamicList<point> buildPositions_;
@@ -290,6 +301,12 @@ class BinnedCollision
         DynamicList<unsigned char> pairState_;
         DynamicList<scalar> pairRoot_;
         bool historyTaken_;
+
+        //- The arrays still hold what the records got at the last return
+        //  (the same parcels in the same order, no list build since):
+        //  the next take keeps them, and the returned records, not
+        //  touched in the sub-steps, expire after the first
+        bool arraysMatchRecords_;
 
         //- While the history is taken: the parcels' velocities, angular
         //  velocities, radii, masses and moments of inertia of this
@@ -343,6 +360,10 @@ class BinnedCollision
         //- Build the bins and the pair and/or the wall lists
         void buildLists(const bool pairs, const bool walls);
 
+        //- Put the parcels' arrays in bin order (binParcels: the old
+        //  index of each new one; the identity afterwards)
+        void sortIntoBinOrder(labelList& binParcels);
+
         //- Build the wall faces, their envelopes and each parcel's
         //  candidate faces from the bins of a build
         void buildWallLists
@@ -374,6 +395,9 @@ class BinnedCollision
         //  parcels' collision records into the arrays (the records keep
         //  the pairs with halo copies and the wall contacts)
         void takeHistory();
+
+        //- The reading of takeHistory when the arrays are out of date
+        void takeHistoryFromRecords();
 
         //- Write the arrays' history back into the collision records
         //  (both parcels of a pair, unaccessed as after a sub-step)

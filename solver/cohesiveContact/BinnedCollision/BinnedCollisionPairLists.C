@@ -26,6 +26,36 @@ License
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
+void Foam::BinnedCollision<CloudType>::sortIntoBinOrder(labelList& binParcels)
+{
+    const label n = parcels_.size();
+
+    // The per-parcel arrays gathered this sub-step (the history is back in
+    // the records before a build)
+    using binnedCollisionDetail::reorder;
+    reorder(binParcels, parcels_);
+    reorder(binParcels, origIds_);
+    reorder(binParcels, positions_);
+    reorder(binParcels, parcelU_);
+    reorder(binParcels, parcelOmega_);
+    reorder(binParcels, parcelR_);
+    reorder(binParcels, parcelMass_);
+    reorder(binParcels, parcelI_);
+
+    labelList newIndex(n);
+    forAll(binParcels, s)
+    {
+        newIndex[binParcels[s]] = s;
+        binParcels[s] = s;
+    }
+    for (label& i : engineIndex_)
+    {
+        i = newIndex[i];
+    }
+}
+
+
+template<class CloudType>
 void Foam::BinnedCollision<CloudType>::buildLists
 (
     const bool pairs,
@@ -39,15 +69,6 @@ void Foam::BinnedCollision<CloudType>::buildLists
     const label nParcels = parcels_.size();
     const scalar listRange = maxInteractionDistance_ + skin_;
     const scalar listRangeSqr = sqr(listRange);
-
-    if (pairs)
-    {
-        buildPositions_ = positions_;
-    }
-    if (walls)
-    {
-        wallBuildPositions_ = positions_;
-    }
 
     // Bins over the parcels only (a bed fills a small part of its column);
     // wall faces outside these bins have no candidates
@@ -68,7 +89,21 @@ void Foam::BinnedCollision<CloudType>::buildLists
     labelList binStart;
     labelList binParcels;
     binnedCollisionDetail::sortIntoBins(grid, positions_, binStart, binParcels);
+    if (pairs)
+    {
+        sortIntoBinOrder(binParcels);
+    }
     endProfiling(bins);
+
+    if (pairs)
+    {
+        buildPositions_ = positions_;
+        arraysMatchRecords_ = false;
+    }
+    if (walls)
+    {
+        wallBuildPositions_ = positions_;
+    }
 
     // Half neighbour list: j > i within the list range
     if (pairs)

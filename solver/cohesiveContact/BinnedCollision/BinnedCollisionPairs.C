@@ -20,6 +20,7 @@ License
 
 #include "BinnedCollision.H"
 #include "PairModel.H"
+#include "collisionRecordsInPlace.H"
 
 #include <algorithm>
 
@@ -37,6 +38,29 @@ bool Foam::BinnedCollision<CloudType>::useFlatHistory() const
 
 template<class CloudType>
 void Foam::BinnedCollision<CloudType>::takeHistory()
+{
+    if (!arraysMatchRecords_)
+    {
+        takeHistoryFromRecords();
+    }
+    historyTaken_ = true;
+
+    if (debug)
+    {
+        label nContacts = 0;
+        for (const unsigned char state : pairState_)
+        {
+            nContacts += (state & 1);
+        }
+        Info<< "    " << typeName << ": pair history of " << nContacts
+            << " contacts in arrays" << (arraysMatchRecords_ ? " (kept)" : "")
+            << endl;
+    }
+}
+
+
+template<class CloudType>
+void Foam::BinnedCollision<CloudType>::takeHistoryFromRecords()
 {
     const label nParcels = parcels_.size();
     const label nPairs = pairNeighbours_.size();
@@ -133,49 +157,27 @@ void Foam::BinnedCollision<CloudType>::takeHistory()
             }
         }
 
-        if (keep.size() == pairRecords.size())
+        if (keep.size() < pairRecords.size())
         {
-            continue;
-        }
-
-        labelField accessed(keep.size());
-        labelField origProc(keep.size());
-        labelField origId(keep.size());
-        vectorField data(keep.size());
-        forAll(keep, q)
-        {
-            const auto& rec = pairRecords[keep[q]];
-            accessed[q] = rec.accessed();
-            origProc[q] = rec.origProcOfOther();
-            origId[q] = rec.origIdOfOther();
-            data[q] = rec.collisionData();
-        }
-
-        records =
-            collisionRecordList
+            // The records left: those of pairs outside the arrays (keep
+            // is in record order)
+            label q = 0;
+            collisionRecordsInPlace::keepIf
             (
-                accessed,
-                origProc,
-                origId,
-                data,
-                records.wallAccessed(),
-                records.wallPRel(),
-                records.wallData()
+                pairRecords,
+                [&](const label r)
+                {
+                    if (q < keep.size() && keep[q] == r)
+                    {
+                        ++q;
+                        return true;
+                    }
+                    return false;
+                }
             );
-    }
-
-    historyTaken_ = true;
-
-    if (debug)
-    {
-        label nContacts = 0;
-        for (const unsigned char state : pairState_)
-        {
-            nContacts += (state & 1);
         }
-        Info<< "    " << typeName << ": pair history of " << nContacts
-            << " contacts in arrays" << endl;
     }
+
 }
 
 
@@ -215,6 +217,7 @@ void Foam::BinnedCollision<CloudType>::returnHistory()
     }
 
     historyTaken_ = false;
+    arraysMatchRecords_ = true;
 }
 
 

@@ -298,6 +298,22 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
 
             // A vibrating wall sits at its offset from the mesh faces
             const vector& offset = patchOffset_[patchi];
+            const vector normal(normalised(faceAreas[facei]));
+
+            // Most candidates are out of reach of their face's plane: no
+            // nearest point needed
+            if
+            (
+                faceDistanceBound
+                (
+                    faces[facei], faceCentres[facei], normal, pos - offset,
+                    points
+                ) >= r
+            )
+            {
+                continue;
+            }
+
             const pointHit nearest =
                 nearestOnFace
                 (
@@ -310,7 +326,6 @@ void Foam::BinnedCollision<CloudType>::wallInteraction()
             }
 
             const point nearPt(nearest.rawPoint() + offset);
-            const vector normal(normalised(faceAreas[facei]));
             const vector pW(normalised(nearPt - pos));
             const scalar alignment = normal & pW;
 

@@ -139,6 +139,23 @@ inline scalar distanceSqr(const boundBox& bb, const point& x)
     return d2;
 }
 
+//- Reorder a list of the parcels' values so that entry s holds the
+//  value of parcel order[s] (a list of another size is left alone)
+template<class ListType>
+inline void reorder(const labelUList& order, ListType& values)
+{
+    if (values.size() != order.size())
+    {
+        return;
+    }
+    const ListType old(values);
+    forAll(order, s)
+    {
+        values[s] = old[order[s]];
+    }
+}
+
+
 } // End namespace binnedCollisionDetail
 } // End namespace Foam
 

@@ -81,6 +81,27 @@ inline pointHit nearestOnFace
     return nearest;
 }
 
+//- A lower bound of the distance from p to face f (centre c, unit normal
+//  n): its distance from the face's plane less the largest distance of
+//  the face's points from that plane (every point of the face's triangles,
+//  which nearestOnFace searches, lies within that of the plane)
+inline scalar faceDistanceBound
+(
+    const face& f,
+    const point& c,
+    const vector& n,
+    const point& p,
+    const UList<point>& points
+)
+{
+    scalar warp = 0;
+    for (const label pointi : f)
+    {
+        warp = max(warp, mag((points[pointi] - c) & n));
+    }
+    return mag((p - c) & n) - warp;
+}
+
 } // End namespace binnedCollisionDetail
 } // End namespace Foam
 

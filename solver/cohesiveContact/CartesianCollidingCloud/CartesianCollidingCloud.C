@@ -24,6 +24,7 @@ License
 #include "binnedCollisionLibrarySize.H"
 #include "subCycleTime.H"
 #include "Switch.H"
+#include "meshTools.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -42,6 +43,81 @@ Foam::CartesianCollidingCloud<CloudType>::binnedEngine()
 }
 
 
+template<class CloudType>
+template<class TrackCloudType>
+void Foam::CartesianCollidingCloud<CloudType>::holdFluidForces
+(
+    TrackCloudType& cloud,
+    typename parcelType::trackingData& td,
+    const label i,
+    const scalar dt
+)
+{
+    // The terms of KinematicParcel::calcVelocity (no implicit non-coupled
+    // force, no extra source), at this sub-cycle's velocity
+    const parcelType& p = *parcels_[i];
+    const typename TrackCloudType::forceType& forces = cloud.forces();
+
+    const scalar mass = p.mass();
+    const scalar Re = p.Re(td);
+    const forceSuSp Fcp = forces.calcCoupled(p, td, dt, mass, Re, td.muc());
+    const forceSuSp Fncp =
+        forces.calcNonCoupled(p, td, dt, mass, Re, td.muc());
+    const scalar massEff = forces.massEff(p, td, mass);
+
+    const vector acp = (Fcp.Sp()*td.Uc() + Fcp.Su())/massEff;
+    const vector ancp = (Fncp.Su() + vector::zero)/massEff;
+    const scalar bcp = Fcp.Sp()/massEff;
+
+    forceAlpha_[i] = acp + ancp;
+    forceBeta_[i] = bcp;
+    forceAlphaNonCoupled_[i] = ancp;
+    massEff_[i] = massEff;
+    dtEff_[i] = cloud.UIntegrator().dtEff(dt, bcp);
+    Spu_[i] = dt*Fcp.Sp();
+    nParticle_[i] = p.nParticle();
+}
+
+
+template<class CloudType>
+template<class TrackCloudType>
+void Foam::CartesianCollidingCloud<CloudType>::applyFluidForces
+(
+    TrackCloudType& cloud,
+    const label i,
+    const scalar dt
+)
+{
+    parcelType& p = *parcels_[i];
+
+    const vector deltaU =
+        integrationScheme::explicitDelta
+        (
+            p.U(), dtEff_[i], forceAlpha_[i], forceBeta_[i]
+        );
+    const vector deltaUcp = deltaU - forceAlphaNonCoupled_[i]*dt;
+
+    vector Unew = p.U() + deltaU;
+    vector dUTrans = Zero;
+    dUTrans -= massEff_[i]*deltaUcp;
+
+    const polyMesh& mesh = cloud.pMesh();
+    if (mesh.nSolutionD() != 3)
+    {
+        meshTools::constrainDirection(mesh, mesh.solutionD(), Unew);
+        meshTools::constrainDirection(mesh, mesh.solutionD(), dUTrans);
+    }
+    p.U() = Unew;
+
+    if (cloud.solution().coupled())
+    {
+        const label celli = p.cell();
+        cloud.UTrans()[celli] += nParticle_[i]*dUTrans;
+        cloud.UCoeff()[celli] += nParticle_[i]*Spu_[i];
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -56,7 +132,8 @@ Foam::CartesianCollidingCloud<CloudType>::CartesianCollidingCloud
 )
 :
     CloudType(cloudName, rho, U, mu, g, readFields),
-    cartesianSubCycles_(false)
+    cartesianSubCycles_(false),
+    holdFluidForces_(true)
 {
     // This executable's copies of the engine's templates run on the
     // library's engine: both must see one class
@@ -87,6 +164,21 @@ Foam::CartesianCollidingCloud<CloudType>::CartesianCollidingCloud
         cartesianSubCycles_ = sw;
     }
 
+    if (solutionDict.found("fluidForces"))
+    {
+        const word value(solutionDict.get<word>("fluidForces"));
+        if (value != "fluidStep" && value != "subCycle")
+        {
+            FatalIOErrorInFunction(solutionDict)
+                << "Entry 'fluidForces' = " << value << " in "
+                << solutionDict.name() << " is not allowed; allowed:"
+                << " fluidStep (coefficients held over the fluid step,"
+                << " default) or subCycle (evaluated every sub-cycle)"
+                << exit(FatalIOError);
+        }
+        holdFluidForces_ = (value == "fluidStep");
+    }
+
     // An inactive cloud has no sub-models to check (and never moves)
     if (cartesianSubCycles_ && this->solution().active())
     {
@@ -109,7 +201,13 @@ Foam::CartesianCollidingCloud<CloudType>::CartesianCollidingCloud
                 << exit(FatalIOError);
         }
         Info<< "Cloud " << cloudName << ": Cartesian DEM sub-cycles, one"
-            << " track through the mesh per fluid step" << nl << endl;
+            << " track through the mesh per fluid step, fluid forces "
+            << (
+                   holdFluidForces_
+                 ? "held over the fluid step"
+                 : "evaluated every sub-cycle"
+               )
+            << nl << endl;
     }
 }
 
@@ -174,6 +272,16 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
         muc_.append(td.muc());
     }
     x_ = x0_;
+    if (holdFluidForces_)
+    {
+        forceAlpha_.setSize(n);
+        forceBeta_.setSize(n);
+        forceAlphaNonCoupled_.setSize(n);
+        massEff_.setSize(n);
+        dtEff_.setSize(n);
+        Spu_.setSize(n);
+        nParticle_.setSize(n);
+    }
     endProfiling(gather);
 
     enginePtr->setPositions(&x_);
@@ -198,10 +306,22 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
                 x_[i] += dt*p.U();
             }
 
-            td.Uc() = Uc_[i];
-            td.rhoc() = rhoc_[i];
-            td.muc() = muc_[i];
-            p.calc(cloud, td, dt);
+            if (!holdFluidForces_ || subCycle.index() == 1)
+            {
+                td.Uc() = Uc_[i];
+                td.rhoc() = rhoc_[i];
+                td.muc() = muc_[i];
+            }
+            if (!holdFluidForces_)
+            {
+                p.calc(cloud, td, dt);
+                continue;
+            }
+            if (subCycle.index() == 1)
+            {
+                holdFluidForces(cloud, td, i, dt);
+            }
+            applyFluidForces(cloud, i, dt);
         }
 
         endProfiling(kick);

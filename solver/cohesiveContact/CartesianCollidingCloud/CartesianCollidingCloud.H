@@ -31,9 +31,9 @@ Description
 
       - the gas values at each parcel (Uc, rhoc, muc) are interpolated once;
       - each sub-cycle: half kick with the stored contact force, drift
-        x += U dt_s, the fluid forces over dt_s (the parcel's own calc,
-        implicit drag included, with the cached gas values, sources into the
-        start cell), binnedCollision on the Cartesian positions, half kick;
+        x += U dt_s, the fluid forces over dt_s (implicit drag included,
+        with the cached gas values, sources into the start cell),
+        binnedCollision on the Cartesian positions, half kick;
       - the parcel is then tracked once from its start to its end position
         (patch interactions, escapes and processor transfers as upstream),
         with the forces switched off and the displacement over the step as
@@ -48,9 +48,22 @@ Description
     wallHertzMindlin) inside binnedCollision, and no dispersion model;
     otherwise, or with one sub-cycle, the cloud moves as upstream.
 
-    Selected by the cloud's solution entry (kinematicCloudProperties):
+    The fluid forces' coefficients (the force models' explicit part Su and
+    implicit drag coefficient Sp, the effective mass) are evaluated at the
+    first sub-cycle and held over the fluid step, as a coupled CFD-DEM code
+    holds the fluid force between couplings; the drag still acts on each
+    sub-cycle's velocity (implicitly, through Sp). Only their dependence on
+    the parcel's own velocity (the drag's Reynolds number) is frozen, over
+    a fluid step that is a small part of the particle relaxation time. With
+    fluidForces subCycle every sub-cycle calls the parcel's own calc.
 
-        solution { cartesianSubCycles yes; }    // default no
+    Selected by the cloud's solution entries (kinematicCloudProperties):
+
+        solution
+        {
+            cartesianSubCycles yes;     // default no
+            fluidForces fluidStep;      // or subCycle; default fluidStep
+        }
 
 SourceFiles
     CartesianCollidingCloud.C
@@ -106,12 +119,48 @@ private:
         DynamicList<scalar> rhoc_;
         DynamicList<scalar> muc_;
 
+        //- Fluid force coefficients held over the fluid step (otherwise
+        //  the parcel's calc at every sub-cycle)
+        bool holdFluidForces_;
+
+        //- Per parcel: Alpha and Beta of the velocity integration
+        //  (dU = (Alpha - Beta U) dtEff), the non-coupled part of Alpha,
+        //  the effective mass, dtEff, dt Sp and the parcel count
+        DynamicList<vector> forceAlpha_;
+        DynamicList<scalar> forceBeta_;
+        DynamicList<vector> forceAlphaNonCoupled_;
+        DynamicList<scalar> massEff_;
+        DynamicList<scalar> dtEff_;
+        DynamicList<scalar> Spu_;
+        DynamicList<scalar> nParticle_;
+
 
     // Private Member Functions
 
         //- The collision model when it can take Cartesian positions,
         //  otherwise nullptr
         binnedType* binnedEngine();
+
+        //- Evaluate parcel i's fluid force coefficients for sub-cycles
+        //  of dt (its gas values in td)
+        template<class TrackCloudType>
+        void holdFluidForces
+        (
+            TrackCloudType& cloud,
+            typename parcelType::trackingData& td,
+            const label i,
+            const scalar dt
+        );
+
+        //- Integrate parcel i's velocity over dt with its held fluid
+        //  forces, the momentum sources into its cell
+        template<class TrackCloudType>
+        void applyFluidForces
+        (
+            TrackCloudType& cloud,
+            const label i,
+            const scalar dt
+        );
 
         //- No copy construct
         CartesianCollidingCloud(const CartesianCollidingCloud&) = delete;

@@ -58,8 +58,8 @@ Description
     sub-step); the equation is self-similar, so its
     denominator 2 g'^2 - g g'' stays positive from this start down to
     the separation overlap for any E*, R*, gamma (Newton's step is the
-    fallback). The iteration stops after a step below 1e-6 x: the error
-    left, about 3 (dx/x)^3 x on the stable branch, is below round-off; when
+    fallback). The iteration stops after a step below 3e-5 x: the error
+    left, about 3 (dx/x)^3 x on the stable branch, is below 1e-13 x; when
     delta is below the separation overlap there is no root, and the caller
     must not ask (the pair and wall models check the overlap first). With gamma = 0, a = sqrt(R* delta).
 

@@ -80,9 +80,9 @@ inline Foam::scalar Foam::JKRContactLaw::contactRootCohesive
         x -= dx;
 
         // Cubic convergence, |error| ~ 3 dx^3/x^2 after this step: below
-        // round-off once |dx| <= 1e-6 x (a pair's root of the last
-        // sub-step is that close in one step)
-        if (mag(dx) <= 1e-6*x)
+        // 1e-13 x once |dx| <= 3e-5 x (from a pair's root of the last
+        // sub-step, the first step)
+        if (mag(dx) <= 3e-5*x)
         {
             break;
         }
