@@ -216,6 +216,14 @@ void Foam::BinnedCollision<CloudType>::returnHistory()
         }
     }
 
+    for (label i = 0; i < nParcels; ++i)
+    {
+        collisionRecordsInPlace::sortByPartner
+        (
+            parcels_[i]->collisionRecords().pairRecords()
+        );
+    }
+
     historyTaken_ = false;
     arraysMatchRecords_ = true;
 }

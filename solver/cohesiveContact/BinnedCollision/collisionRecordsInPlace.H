@@ -36,6 +36,8 @@ Description
 
 #include "DynamicList.H"
 
+#include <algorithm>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -91,6 +93,35 @@ inline void expire(RecordList& list)
 {
     keepAccessed(list.pairRecords());
     keepAccessed(list.wallRecords());
+}
+
+
+//- Pair records in their partners' order (origin processor, then id): the
+//  written records are then a function of the contacts alone, not of the
+//  order the engine happened to visit the pairs in, so a restart writes
+//  what an uninterrupted run writes
+template<class Record>
+inline void sortByPartner(const DynamicList<Record>& readOnly)
+{
+    if (readOnly.size() < 2)
+    {
+        return;
+    }
+    DynamicList<Record>& records = writable(readOnly);
+    std::sort
+    (
+        records.begin(),
+        records.end(),
+        [](const Record& a, const Record& b)
+        {
+            return
+                a.origProcOfOther() < b.origProcOfOther()
+             || (
+                    a.origProcOfOther() == b.origProcOfOther()
+                 && a.origIdOfOther() < b.origIdOfOther()
+                );
+        }
+    );
 }
 
 } // End namespace collisionRecordsInPlace
