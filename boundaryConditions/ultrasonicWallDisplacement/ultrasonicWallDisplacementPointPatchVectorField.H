@@ -89,6 +89,7 @@ SourceFiles
 
 #include "fixedValuePointPatchField.H"
 #include "mathematicalConstants.H"
+#include "analyticWallMotion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -103,7 +104,8 @@ class polyMesh;
 
 class ultrasonicWallDisplacementPointPatchVectorField
 :
-    public fixedValuePointPatchField<vector>
+    public fixedValuePointPatchField<vector>,
+    public analyticWallMotion
 {
     // Private data
 
@@ -212,9 +214,9 @@ public:
 
         // Access
 
-            scalar amplitude() const { return amplitude_; }
+            virtual scalar amplitude() const { return amplitude_; }
             scalar frequency() const { return frequency_; }
-            scalar startTime() const { return startTime_; }
+            virtual scalar startTime() const { return startTime_; }
             scalar rampCycles() const { return rampCycles_; }
             const vector& direction() const { return direction_; }
 
@@ -231,7 +233,7 @@ public:
             }
 
             //- Velocity vector (ds/dt) d
-            vector velocityVector(const scalar t) const
+            virtual vector velocityVector(const scalar t) const
             {
                 return velocity(t)*direction_;
             }
@@ -239,7 +241,7 @@ public:
             //- Upper bound of |ds/dt| at any time: 2 pi f A, and with the
             //  sin^2 ramp r over N cycles A (dr/dt + 2 pi f) <= 2 pi f A
             //  (1 + 1/(4N))
-            scalar speedBound() const
+            virtual scalar speedBound() const
             {
                 const scalar omegaA =
                     constant::mathematical::twoPi*frequency_*amplitude_;
@@ -255,7 +257,7 @@ public:
 
             //- Offset from the mesh's wall faces to the wall at time t,
             //  (s(t) - s(meshTime)) d
-            vector offsetVector(const scalar t) const
+            virtual vector offsetVector(const scalar t) const
             {
                 return (displacement(t) - displacement(meshTime_))*direction_;
             }

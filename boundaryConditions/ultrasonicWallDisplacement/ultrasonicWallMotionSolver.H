@@ -86,6 +86,7 @@ SourceFiles
 
 #include "displacementMotionSolver.H"
 #include "fvMotionSolver.H"
+#include "wallDisplacementBound.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -101,7 +102,8 @@ class ultrasonicWallDisplacementPointPatchVectorField;
 class ultrasonicWallMotionSolver
 :
     public displacementMotionSolver,
-    public fvMotionSolver
+    public fvMotionSolver,
+    public wallDisplacementBound
 {
     // Private data
 
@@ -170,7 +172,7 @@ public:
         //  contact search can list wall faces with this margin instead of
         //  renewing its lists as the walls move. Solves the shapes if
         //  the first solve() has not yet.
-        tmp<scalarField> displacementBound() const;
+        virtual tmp<scalarField> displacementBound() const;
 };
 
 

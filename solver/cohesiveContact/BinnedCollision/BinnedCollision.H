@@ -48,8 +48,8 @@ Description
       parcel, both in compressed rows (contiguous arrays). The envelope of
       a face is how far its points may move without renewing the lists:
       2A on a vibrating patch (its analytic motion), twice the bound of the
-      mesh motion at its points where the motion solver is
-      ultrasonicWallMotion (ultrasonicWallMotionSolver::displacementBound;
+      mesh motion at its points where the motion solver gives that bound
+      (the wallDisplacementBound interface, as ultrasonicWallMotion does;
       with another motion solver, 2A on every face sharing a point with a
       vibrating patch). The pair list is rebuilt only when a parcel has
       moved more than skin/2 since its build, the wall list when a
@@ -66,11 +66,11 @@ Description
       with pairCollision's rules, wall data from the boundary value of the
       field named by entry U (the project's Uwall: zero on a distributor;
       the gas velocity there would be a moving wall), read each sub-step. On a
-      moving mesh, a patch whose pointDisplacement is
-      ultrasonicWallDisplacement is placed where the analytic motion puts
-      it at the sub-step time (its faces shifted by the offset from the
-      position the mesh last moved them to) and moves at the analytic
-      velocity of that time (ultrasonicWallDisplacement::wallMotion);
+      moving mesh, a patch whose pointDisplacement condition has a known
+      law (the analyticWallMotion interface, as ultrasonicWallDisplacement
+      does) is placed where that law puts it at the sub-step time (its
+      faces shifted by the offset from the position the mesh last moved
+      them to) and moves at the law's velocity of that time;
       analyticWallMotion no turns this off (mesh faces and U as
       pairCollision). The envelope covers that offset.
     - Contact history lives in the parcels' collision records (tangential
@@ -225,8 +225,8 @@ class BinnedCollision
         word UName_;
 
         //- Vibrating walls at their analytic position and velocity at the
-        //  sub-step time (ultrasonicWallDisplacement patches of a moving
-        //  mesh)
+        //  sub-step time (patches of a moving mesh whose pointDisplacement
+        //  condition is an analyticWallMotion)
         bool analyticWallMotion_;
 
         //- Per patch: a wall for the particles though not a wall patch

@@ -22,8 +22,8 @@ License
 #include "WallModel.H"
 #include "wallSites.H"
 #include "wallPolyPatch.H"
-#include "ultrasonicWallDisplacementPointPatchVectorField.H"
-#include "ultrasonicWallMotionSolver.H"
+#include "analyticWallMotion.H"
+#include "wallDisplacementBound.H"
 #include "volFields.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -42,28 +42,23 @@ void Foam::BinnedCollision<CloudType>::updateWallMotion()
 
     for (label patchi = 0; patchi < nPatches; ++patchi)
     {
-        vector offset(Zero);
-        vector velocity(Zero);
-        patchVibrating_[patchi] =
+        const analyticWallMotion* motionPtr =
             analyticWallMotion_
          && isA<wallPolyPatch>(mesh.boundaryMesh()[patchi])
-         && ultrasonicWallDisplacementPointPatchVectorField::wallMotion
-            (
-                mesh, patchi, t, offset, velocity
-            );
-        patchOffset_[patchi] = offset;
-        patchVelocity_[patchi] = velocity;
+          ? analyticWallMotion::find(mesh, patchi)
+          : nullptr;
+        patchVibrating_[patchi] = (motionPtr != nullptr);
+        patchOffset_[patchi] = Zero;
+        patchVelocity_[patchi] = Zero;
 
         // The analytic wall stays within +-A of its rest position, so it
         // moves at most 2A from where any build saw it
         patchEnvelope_[patchi] = 0;
-        if (patchVibrating_[patchi])
+        if (motionPtr)
         {
-            patchEnvelope_[patchi] =
-                2*ultrasonicWallDisplacementPointPatchVectorField::find
-                (
-                    mesh, patchi
-                )->amplitude();
+            patchOffset_[patchi] = motionPtr->offsetVector(t);
+            patchVelocity_[patchi] = motionPtr->velocityVector(t);
+            patchEnvelope_[patchi] = 2*motionPtr->amplitude();
         }
     }
 }
@@ -107,12 +102,12 @@ void Foam::BinnedCollision<CloudType>::buildWallLists
     // from where this build sees them before the lists must be renewed:
     // 2A for the faces of a vibrating patch (the analytic offset), and
     // twice the largest displacement the mesh motion gives the face's
-    // points (ultrasonicWallMotion knows it: the edges of the vibrating
-    // plate, walls sliding along with it); with another motion solver,
+    // points (where the motion solver bounds it, as ultrasonicWallMotion
+    // does: the edges of the vibrating plate, walls sliding along with
+    // it); with another motion solver,
     // 2A for every face that shares a point with a vibrating patch
     const label nPatches = mesh.boundaryMesh().size();
-    const ultrasonicWallMotionSolver* motionPtr =
-        mesh.findObject<ultrasonicWallMotionSolver>("dynamicMeshDict");
+    const wallDisplacementBound* motionPtr = wallDisplacementBound::find(mesh);
     const bool haveBound = motionPtr;
     scalarField pointBound;
     if (haveBound)

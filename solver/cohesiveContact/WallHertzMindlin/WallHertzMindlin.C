@@ -22,7 +22,7 @@ License
 #include "JKRContactLaw.H"
 #include "contactCoeffs.H"
 #include "wordRes.H"
-#include "ultrasonicWallDisplacementPointPatchVectorField.H"
+#include "analyticWallMotion.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -250,11 +250,8 @@ Foam::label Foam::WallHertzMindlin<CloudType>::nSubCycles() const
     const scalar tEnd = this->owner().time().value();
     forAll(mesh.boundaryMesh(), patchi)
     {
-        const ultrasonicWallDisplacementPointPatchVectorField* wallPtr =
-            ultrasonicWallDisplacementPointPatchVectorField::find
-            (
-                mesh, patchi
-            );
+        const analyticWallMotion* wallPtr =
+            analyticWallMotion::find(mesh, patchi);
         if (wallPtr && tEnd > wallPtr->startTime())
         {
             UMagMax = max(UMagMax, wallPtr->speedBound());
