@@ -78,6 +78,32 @@ def test_stock_models_same_as_pair_collision(tmp_path):
     assert df < 1e-6 * fmax
 
 
+def test_search_radius_beyond_the_contacts_changes_nothing(tmp_path):
+    """The template's search radius, 1.1 d, against 1.5 d: a JKR pair's
+    force ends at d plus the separation gap (1e-3 d), so the wider radius
+    lists more pairs and finds no further contact. The same contacts at
+    every printed step and trajectories within the engine test's bound (the
+    two radii bin and order the pairs differently: round-off)."""
+    case = bed_case(tmp_path / "bed", 2000, BOX, CELLS,
+                    dict(deltaT=DT, endTime=1000 * DT, pairModel="pairHertzMindlinJKR"),
+                    wall="wallHertzMindlin", print_every=100)
+    rows, listed = {}, {}
+    for radius in (1.5, 1.1):
+        set_collision_model(case, "binnedCollision", debug=True, skin=5e-7,
+                            maxInteractionDistance=radius * D)
+        log = run_app("contactDriver", case, log=f"log.radius{radius}")
+        rows[radius] = parse_rows(log)
+        listed[radius] = int(re.search(r"list build 1 .*?: \d+ parcels, (\d+) listed pairs",
+                                       log.read_text()).group(1))
+    dx, dU, df, fmax, pairs, walls = compare(rows[1.5], rows[1.1])
+    print(f"listed pairs at the first build: {listed[1.5]} (1.5 d), {listed[1.1]} (1.1 d);"
+          f" {pairs:.0f} pair contacts; max |dx| = {dx / D:.3e} d")
+    assert pairs > 1000
+    assert listed[1.1] < 0.6 * listed[1.5]
+    assert dx < 1e-9 * D
+    assert df < 1e-6 * fmax
+
+
 @pytest.mark.parametrize("entry, value", [
     ("skin", -1e-6),                    # negative skin
     ("binSize", 3e-5),                  # below the particle diameter 4e-5
