@@ -19,6 +19,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "BinnedCollision.H"
+#include "BinnedContactSpeed.H"
 #include "profiling.H"
 #include "PairModel.H"
 #include "WallModel.H"
@@ -28,6 +29,43 @@ License
 #include "collisionRecordsInPlace.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::boolList Foam::BinnedCollision<CloudType>::readParticleWalls
+(
+    const dictionary& coeffs,
+    const polyBoundaryMesh& patches
+)
+{
+    // Every name must be a patch of the mesh (not a processor patch)
+    boolList particleWall(patches.size(), false);
+    const wordList names
+    (
+        coeffs.template lookupOrDefault<wordList>("particleWalls", wordList())
+    );
+    for (const word& name : names)
+    {
+        const label patchi = patches.findPatchID(name);
+        if (patchi < 0 || isA<processorPolyPatch>(patches[patchi]))
+        {
+            DynamicList<word> allowed;
+            for (const polyPatch& patch : patches)
+            {
+                if (!isA<processorPolyPatch>(patch))
+                {
+                    allowed.append(patch.name());
+                }
+            }
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'particleWalls' names " << name
+                << ", not a patch of the mesh; allowed patch names: "
+                << allowed << " in " << coeffs.name() << exit(FatalIOError);
+        }
+        particleWall[patchi] = true;
+    }
+    return particleWall;
+}
+
 
 template<class CloudType>
 void Foam::BinnedCollision<CloudType>::checkSizes() const
@@ -106,7 +144,7 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
 
     if (!same)
     {
-        arraysMatchRecords_ = false;
+        history_.invalidate();
         parcels_.setSize(n);
         origIds_.setSize(n);
         positions_.setSize(n);
@@ -134,50 +172,8 @@ void Foam::BinnedCollision<CloudType>::staleLists
     bool& walls
 ) const
 {
-    scalar maxDispSqr = 0;
-    scalar maxWallBuildDispSqr = 0;
-    forAll(positions_, i)
-    {
-        maxDispSqr =
-            max(maxDispSqr, magSqr(positions_[i] - buildPositions_[i]));
-        maxWallBuildDispSqr =
-            max
-            (
-                maxWallBuildDispSqr,
-                magSqr(positions_[i] - wallBuildPositions_[i])
-            );
-    }
-
-    // Walls: each face point where the DEM sees it now (mesh point plus its
-    // patch's analytic offset) against the build, less the envelope the
-    // build already covered for that face. A vibrating wall's own motion
-    // stays inside its envelope, so only other wall motion renews the lists
-    const polyMesh& mesh = this->owner().mesh();
-    const pointField& points = mesh.points();
-    const labelList& patchID = mesh.boundaryMesh().patchID();
-    scalar maxWallDisp = 0;
-    label fp = 0;
-    forAll(wallFaces_, w)
-    {
-        const label facei = wallFaces_[w];
-        const vector& offset =
-            patchOffset_[patchID[facei - mesh.nInternalFaces()]];
-        scalar faceDispSqr = 0;
-        for (const label pointi : mesh.faces()[facei])
-        {
-            faceDispSqr =
-                max
-                (
-                    faceDispSqr,
-                    magSqr(points[pointi] + offset - buildWallPoints_[fp++])
-                );
-        }
-        maxWallDisp =
-            max(maxWallDisp, sqrt(faceDispSqr) - wallFaceEnvelope_[w]);
-    }
-
-    pairs = sqrt(maxDispSqr) > 0.5*skin_;
-    walls = sqrt(maxWallBuildDispSqr) + maxWallDisp > 0.5*skin_;
+    pairs = sqrt(pairList_.maxDisplacementSqr(positions_)) > 0.5*skin_;
+    walls = walls_.staleness(this->owner().mesh(), positions_) > 0.5*skin_;
 }
 
 
@@ -199,20 +195,19 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     skin_(0),
     binSize_(0),
     UName_(this->coeffDict().template lookupOrDefault<word>("U", word("U"))),
-    analyticWallMotion_
+    flatHistoryEnabled_
+    (
+        this->coeffDict().template lookupOrDefault<bool>("flatHistory", true)
+    ),
+    walls_
     (
         this->coeffDict().template lookupOrDefault<bool>
         (
             "analyticWallMotion",
             true
-        )
+        ),
+        readParticleWalls(this->coeffDict(), owner.mesh().boundaryMesh())
     ),
-    flatHistoryEnabled_
-    (
-        this->coeffDict().template lookupOrDefault<bool>("flatHistory", true)
-    ),
-    historyTaken_(false),
-    arraysMatchRecords_(false),
     valid_(false),
     nSteps_(0),
     nBuilds_(0),
@@ -256,34 +251,10 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
         }
     }
 
-    // Patches that are walls for the particles whatever their type (a gas
-    // distributor): every name must be a patch of the mesh
-    const polyBoundaryMesh& patches = owner.mesh().boundaryMesh();
-    particleWall_.setSize(patches.size(), false);
     const wordList particleWalls
     (
         coeffs.template lookupOrDefault<wordList>("particleWalls", wordList())
     );
-    for (const word& name : particleWalls)
-    {
-        const label patchi = patches.findPatchID(name);
-        if (patchi < 0 || isA<processorPolyPatch>(patches[patchi]))
-        {
-            DynamicList<word> allowed;
-            for (const polyPatch& patch : patches)
-            {
-                if (!isA<processorPolyPatch>(patch))
-                {
-                    allowed.append(patch.name());
-                }
-            }
-            FatalIOErrorInFunction(coeffs)
-                << "Entry 'particleWalls' names " << name
-                << ", not a patch of the mesh; allowed patch names: "
-                << allowed << " in " << coeffs.name() << exit(FatalIOError);
-        }
-        particleWall_[patchi] = true;
-    }
 
     pairModel_.reset(PairModel<CloudType>::New(coeffs, this->owner()).ptr());
     wallModel_.reset(WallModel<CloudType>::New(coeffs, this->owner()).ptr());
@@ -321,11 +292,8 @@ Foam::BinnedCollision<CloudType>::BinnedCollision
     skin_(cm.skin_),
     binSize_(cm.binSize_),
     UName_(cm.UName_),
-    analyticWallMotion_(cm.analyticWallMotion_),
-    particleWall_(cm.particleWall_),
     flatHistoryEnabled_(cm.flatHistoryEnabled_),
-    historyTaken_(false),
-    arraysMatchRecords_(false),
+    walls_(cm.walls_),
     valid_(false),
     nSteps_(0),
     nBuilds_(0),
@@ -361,7 +329,14 @@ Foam::label Foam::BinnedCollision<CloudType>::nSubCycles() const
         {
             const scalar separation =
                 returnReduce(fastPairPtr->separationDistance(), maxOp<scalar>());
-            nPair = fastPairPtr->nSubCycles(contactSpeed(separation));
+            nPair =
+                fastPairPtr->nSubCycles
+                (
+                    BinnedContactSpeed<CloudType>::fastestToTouch
+                    (
+                        this->owner(), separation
+                    )
+                );
         }
         else
         {
@@ -400,7 +375,7 @@ void Foam::BinnedCollision<CloudType>::setPositions
     const UList<point>* positions
 )
 {
-    if (!positions && historyTaken_)
+    if (!positions && history_.taken())
     {
         returnHistory();
     }
@@ -415,7 +390,7 @@ void Foam::BinnedCollision<CloudType>::collide()
     const bool sameParcels = gatherParcels();
     endProfiling(gather);
 
-    if (historyTaken_ && !sameParcels)
+    if (history_.taken() && !sameParcels)
     {
         // The arrays refer to the parcels of the fluid step's start
         FatalErrorInFunction
@@ -423,7 +398,7 @@ void Foam::BinnedCollision<CloudType>::collide()
             << " fluid step" << abort(FatalError);
     }
 
-    updateWallMotion();
+    walls_.updateMotion(this->owner().mesh());
 
     bool rebuild = true;
     bool rebuildWalls = true;
@@ -442,7 +417,7 @@ void Foam::BinnedCollision<CloudType>::collide()
 
     if (rebuildWalls)
     {
-        if (rebuild && historyTaken_)
+        if (rebuild && history_.taken())
         {
             // The arrays follow the pair list's order
             addProfiling(ret, "binnedCollision::returnHistory");
@@ -457,18 +432,25 @@ void Foam::BinnedCollision<CloudType>::collide()
         addProfiling(halo, "binnedCollision::halo");
         // A model without the fast path reads the copies' own positions,
         // which only the whole exchange sets
+        const scalar listRange = maxInteractionDistance_ + skin_;
         if (rebuild || !fastPair_)
         {
-            exchangeHalo();
-            buildHaloLists();
+            halo_.exchange(this->owner().mesh(), parcels_, positions_);
+            halo_.buildPairs(positions_, listRange);
+            if (debug)
+            {
+                Pout<< "    " << typeName << ": " << halo_.copies().size()
+                    << " halo copies, " << halo_.neighbours().size()
+                    << " listed real-halo pairs" << endl;
+            }
         }
         else
         {
-            updateHalo();
+            halo_.update(parcels_, positions_);
         }
     }
 
-    if (!historyTaken_ && useFlatHistory())
+    if (!history_.taken() && useFlatHistory())
     {
         addProfiling(take, "binnedCollision::takeHistory");
         takeHistory();
@@ -480,26 +462,18 @@ void Foam::BinnedCollision<CloudType>::collide()
     }
     {
         addProfiling(walls, "binnedCollision::walls");
-        wallInteraction();
+        wallContacts_.evaluate
+        (
+            this->owner().mesh(), walls_, parcels_, positions_, wallModel_(),
+            fastWall_, UName_
+        );
     }
 
     // Contacts not touched this sub-step expire, as in pairCollision
     addProfiling(records, "binnedCollision::records");
-    if (historyTaken_)
+    if (history_.taken())
     {
-        forAll(pairState_, s)
-        {
-            if (pairState_[s] == 1)
-            {
-                pairState_[s] = 0;
-                pairSpring_[s] = Zero;
-                pairRoot_[s] = 0;
-            }
-            else
-            {
-                pairState_[s] &= 1;
-            }
-        }
+        history_.expire();
     }
     for (parcelType& p : this->owner())
     {

@@ -154,13 +154,18 @@ Usage
     \endverbatim
 
 SourceFiles
-    BinnedCollision.C             (the sub-step, its lists' renewal)
-    BinnedCollisionPairLists.C    (bins, pair list)
-    BinnedCollisionWalls.C        (wall faces, envelopes, candidates, sites)
-    BinnedCollisionHalo.C         (halo exchange between processors)
-    BinnedCollisionPairs.C        (pair evaluation, history in arrays)
-    BinnedCollisionContactSpeed.C (the contact-speed bound)
-    binGrid.H, wallSites.H        (the bins; the wall-site geometry)
+    BinnedCollision.C        (the sub-step)
+    BinnedCollisionBuild.C   (the bins and the lists' renewal)
+    BinnedCollisionPairs.C   (the pair evaluation)
+    and the engine's parts, each its own class:
+    binGrid.H                (the bins)
+    binnedPairList           (the half neighbour list)
+    binnedWallCandidates     (wall faces, their motion and envelopes, the
+                              parcels' candidate faces)
+    BinnedWallContacts       (the wall interaction)
+    BinnedHalo               (the halo exchange between processors)
+    FlatPairHistory          (the pair history in arrays)
+    BinnedContactSpeed       (the contact-speed bound)
 
 \*---------------------------------------------------------------------------*/
 
@@ -169,12 +174,14 @@ SourceFiles
 
 #include "CollisionModel.H"
 #include "binGrid.H"
+#include "binnedPairList.H"
+#include "binnedWallCandidates.H"
+#include "BinnedWallContacts.H"
+#include "BinnedHalo.H"
+#include "FlatPairHistory.H"
 #include "CartesianPairModel.H"
 #include "CartesianWallModel.H"
-#include "WallSiteData.H"
 #include "DynamicList.H"
-#include "boundBox.H"
-#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -183,9 +190,6 @@ namespace Foam
 
 template<class CloudType>
 class PairModel;
-
-template<class CloudType>
-class WallModel;
 
 /*---------------------------------------------------------------------------*\
                       Class BinnedCollision Declaration
@@ -224,22 +228,10 @@ class BinnedCollision
         //- Name of the field whose wall values are the wall data
         word UName_;
 
-        //- Vibrating walls at their analytic position and velocity at the
-        //  sub-step time (patches of a moving mesh whose pointDisplacement
-        //  condition is an analyticWallMotion)
-        bool analyticWallMotion_;
-
-        //- Per patch: a wall for the particles though not a wall patch
-        //  (entry particleWalls)
-        boolList particleWall_;
-
-        //- Per patch: vibrating, offset of the wall from its mesh faces
-        //  and wall velocity at this sub-step, and the envelope (2A) of its
-        //  analytic motion
-        boolList patchVibrating_;
-        List<vector> patchOffset_;
-        List<vector> patchVelocity_;
-        scalarList patchEnvelope_;
+        //- Cartesian sub-cycles: the contact history of the listed pairs
+        //  in arrays for the whole fluid step (entry flatHistory, default
+        //  yes), in the collision records otherwise
+        bool flatHistoryEnabled_;
 
         //- The parcels, their origIds and positions this sub-step, in the
         //  engine's order (bin by bin since the last pair-list build, so
@@ -251,66 +243,9 @@ class BinnedCollision
         //- The engine's index of each parcel, in cloud order
         DynamicList<label> engineIndex_;
 
-        //- Positions at the last build of the pair and of the wall lists
-        DynamicList<point> buildPositions_;
-        DynamicList<point> wallBuildPositions_;
-
-        //- Half neighbour list in compressed rows
-        DynamicList<label> pairStart_;
-        DynamicList<label> pairNeighbours_;
-
-        //- Candidate wall faces of each parcel in compressed rows
-        DynamicList<label> wallStart_;
-        DynamicList<label> wallNeighbours_;
-
-        //- Wall faces (mesh face labels), the envelope of each (the
-        //  analytic wall motion the lists cover) and their points where
-        //  the DEM saw them at the last build, face by face
-        DynamicList<label> wallFaces_;
-        scalarList wallFaceEnvelope_;
-        DynamicList<point> buildWallPoints_;
-
-        //- Parallel: mesh bounds of every processor at the last build
-        List<boundBox> procBounds_;
-
-        //- Parallel: the parcels each processor receives as halo copies
-        //  (those within maxInteractionDistance + skin of its bounds at
-        //  the last build)
-        List<DynamicList<label>> sendLists_;
-
-        //- Parallel: the halo copies of this sub-step and their positions
-        PtrList<parcelType> halo_;
-        DynamicList<point> haloPositions_;
-
-        //- Parallel: pairs of real parcels and halo copies, compressed rows
-        DynamicList<label> haloStart_;
-        DynamicList<label> haloNeighbours_;
-
-        //- Cartesian sub-cycles: the contact history of the listed pairs
-        //  in the engine's arrays for the whole fluid step (entry
-        //  flatHistory, default yes), in the collision records otherwise
-        bool flatHistoryEnabled_;
-
-        //- The history of the listed real-real pairs in neighbour-list
-        //  order while taken from the records: the tangential spring as
-        //  the lower parcel's record holds it, the state (bit 1 in
-        //  contact, bit 2 touched this sub-step) and the root sqrt(a) of
-        //  the JKR contact radius of the last sub-step, the start of the
-        //  next one's iteration
-        DynamicList<vector> pairSpring_;
-        DynamicList<unsigned char> pairState_;
-        DynamicList<scalar> pairRoot_;
-        bool historyTaken_;
-
-        //- The arrays still hold what the records got at the last return
-        //  (the same parcels in the same order, no list build since):
-        //  the next take keeps them, and the returned records, not
-        //  touched in the sub-steps, expire after the first
-        bool arraysMatchRecords_;
-
-        //- While the history is taken: the parcels' velocities, angular
-        //  velocities, radii, masses and moments of inertia of this
-        //  sub-step, and the pair forces and torques summed
+        //- While the history is in arrays: the parcels' velocities,
+        //  angular velocities, radii, masses and moments of inertia of
+        //  this sub-step, and the pair forces and torques summed
         DynamicList<vector> parcelU_;
         DynamicList<vector> parcelOmega_;
         DynamicList<scalar> parcelR_;
@@ -319,9 +254,18 @@ class BinnedCollision
         DynamicList<vector> parcelF_;
         DynamicList<vector> parcelTorque_;
 
-        //- Parcel index by origId of the parcels of this processor's
-        //  origin (-1: none), while taking the history
-        DynamicList<label> localById_;
+        //- The half neighbour list
+        binnedPairList pairList_;
+
+        //- Wall faces and each parcel's candidates, and their interaction
+        binnedWallCandidates walls_;
+        BinnedWallContacts<CloudType> wallContacts_;
+
+        //- Parallel: the halo copies from other processors
+        BinnedHalo<parcelType> halo_;
+
+        //- The pair history in arrays during Cartesian sub-cycles
+        FlatPairHistory<parcelType> history_;
 
         //- Parcel ordering of the last build still valid
         bool valid_;
@@ -337,11 +281,16 @@ class BinnedCollision
 
     // Private Member Functions
 
+        //- The patches that are walls for the particles whatever their
+        //  type (entry particleWalls), per patch
+        static boolList readParticleWalls
+        (
+            const dictionary& coeffs,
+            const polyBoundaryMesh& patches
+        );
+
         //- Check the particle sizes against the interaction distance
         void checkSizes() const;
-
-        //- Offsets and velocities of the vibrating walls at this time
-        void updateWallMotion();
 
         //- Gather parcel pointers and positions; false if the set changed
         bool gatherParcels();
@@ -351,12 +300,6 @@ class BinnedCollision
         //  out of date
         void staleLists(bool& pairs, bool& walls) const;
 
-        //- Largest contact speed (|U| + |omega| r) of the parcels that can
-        //  touch another parcel within this fluid step, for pairs that
-        //  touch up to the given gap beyond the sum of their radii;
-        //  parallel: with the parcels of other processors (one exchange)
-        scalar contactSpeed(const scalar separation) const;
-
         //- Build the bins and the pair and/or the wall lists
         void buildLists(const bool pairs, const bool walls);
 
@@ -364,66 +307,15 @@ class BinnedCollision
         //  index of each new one; the identity afterwards)
         void sortIntoBinOrder(labelList& binParcels);
 
-        //- Build the wall faces, their envelopes and each parcel's
-        //  candidate faces from the bins of a build
-        void buildWallLists
-        (
-            const binnedCollisionDetail::binGrid& grid,
-            const labelList& binStart,
-            const labelList& binParcels,
-            const boundBox& parcelBb
-        );
-
-        //- Parallel: choose the parcels to send at a build
-        void buildSendLists();
-
-        //- Parallel: send the halo copies whole, at a build
-        void exchangeHalo();
-
-        //- Parallel: between builds, only the copies' state (position,
-        //  velocity, angular momentum): a fast-path pair model reads
-        //  nothing else that changes, nor the copies' records
-        void updateHalo();
-
-        //- Parallel: list the real-halo pairs at a build
-        void buildHaloLists();
-
         //- Whether this sub-step keeps the pair history in the arrays
         bool useFlatHistory() const;
 
-        //- Move the history of the listed real-real pairs from the
-        //  parcels' collision records into the arrays (the records keep
-        //  the pairs with halo copies and the wall contacts)
+        //- Take the pair history into the arrays, write it back
         void takeHistory();
-
-        //- The reading of takeHistory when the arrays are out of date
-        void takeHistoryFromRecords();
-
-        //- Write the arrays' history back into the collision records
-        //  (both parcels of a pair, unaccessed as after a sub-step)
         void returnHistory();
 
         //- Evaluate the listed pairs (real-real, then real-halo)
         void pairInteraction();
-
-        //- Evaluate the wall sites of every parcel with candidate faces
-        void wallInteraction();
-
-        //- Whether a point lies within the given squared range of one of a
-        //  list of points (a single range, or one per point)
-        static bool nearDuplicate
-        (
-            const UList<point>& points,
-            const point& pt,
-            const scalar rangeSqr
-        );
-
-        static bool nearDuplicate
-        (
-            const UList<point>& points,
-            const point& pt,
-            const UList<scalar>& rangeSqr
-        );
 
 
 public:
@@ -489,11 +381,8 @@ public:
 
 #ifdef NoRepository
     #include "BinnedCollision.C"
-    #include "BinnedCollisionPairLists.C"
-    #include "BinnedCollisionWalls.C"
-    #include "BinnedCollisionHalo.C"
+    #include "BinnedCollisionBuild.C"
     #include "BinnedCollisionPairs.C"
-    #include "BinnedCollisionContactSpeed.C"
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

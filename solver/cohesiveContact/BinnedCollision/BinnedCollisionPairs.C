@@ -20,9 +20,6 @@ License
 
 #include "BinnedCollision.H"
 #include "PairModel.H"
-#include "collisionRecordsInPlace.H"
-
-#include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -39,193 +36,22 @@ bool Foam::BinnedCollision<CloudType>::useFlatHistory() const
 template<class CloudType>
 void Foam::BinnedCollision<CloudType>::takeHistory()
 {
-    if (!arraysMatchRecords_)
-    {
-        takeHistoryFromRecords();
-    }
-    historyTaken_ = true;
+    const bool kept = history_.kept();
+    history_.take(parcels_, origIds_, pairList_);
 
     if (debug)
     {
-        label nContacts = 0;
-        for (const unsigned char state : pairState_)
-        {
-            nContacts += (state & 1);
-        }
-        Info<< "    " << typeName << ": pair history of " << nContacts
-            << " contacts in arrays" << (arraysMatchRecords_ ? " (kept)" : "")
-            << endl;
+        Info<< "    " << typeName << ": pair history of "
+            << history_.nContacts() << " contacts in arrays"
+            << (kept ? " (kept)" : "") << endl;
     }
-}
-
-
-template<class CloudType>
-void Foam::BinnedCollision<CloudType>::takeHistoryFromRecords()
-{
-    const label nParcels = parcels_.size();
-    const label nPairs = pairNeighbours_.size();
-
-    pairSpring_.setSize(nPairs);
-    pairSpring_ = Zero;
-    pairState_.setSize(nPairs);
-    pairState_ = 0;
-    pairRoot_.setSize(nPairs);
-    pairRoot_ = 0;
-
-    // Local parcels by their global identity (origProc, origId): a table
-    // by origId for those of this processor's origin (dense: the ids a
-    // processor gives), a hash for the others; any other partner of a
-    // record is a halo copy, whose pair stays in the records
-    const label myProc = Pstream::myProcNo();
-    label maxId = -1;
-    for (label i = 0; i < nParcels; ++i)
-    {
-        if (parcels_[i]->origProc() == myProc)
-        {
-            maxId = max(maxId, origIds_[i]);
-        }
-    }
-    const bool dense = (maxId < 4*nParcels + 1024);
-    localById_.setSize(dense ? maxId + 1 : 0);
-    localById_ = -1;
-    HashTable<label, labelPair, Hash<labelPair>> local;
-    for (label i = 0; i < nParcels; ++i)
-    {
-        const label proc = parcels_[i]->origProc();
-        if (dense && proc == myProc)
-        {
-            localById_[origIds_[i]] = i;
-        }
-        else
-        {
-            local.insert(labelPair(proc, origIds_[i]), i);
-        }
-    }
-    auto localIndex = [&](const label proc, const label id)
-    {
-        if (dense && proc == myProc)
-        {
-            return id >= 0 && id <= maxId ? localById_[id] : label(-1);
-        }
-        return local.lookup(labelPair(proc, id), -1);
-    };
-
-    DynamicList<label> keep;
-    for (label i = 0; i < nParcels; ++i)
-    {
-        collisionRecordList& records =
-            parcels_[i]->collisionRecords();
-        const auto& pairRecords = records.pairRecords();
-        if (pairRecords.empty())
-        {
-            continue;
-        }
-
-        keep.clear();
-        forAll(pairRecords, r)
-        {
-            const auto& rec = pairRecords[r];
-            const label k =
-                localIndex(rec.origProcOfOther(), rec.origIdOfOther());
-
-            // The pair's entry in the lower parcel's sorted row
-            label slot = -1;
-            if (k >= 0 && k != i)
-            {
-                const label a = min(i, k);
-                const label b = max(i, k);
-                const label* first = pairNeighbours_.cdata() + pairStart_[a];
-                const label* last =
-                    pairNeighbours_.cdata() + pairStart_[a + 1];
-                const label* it = std::lower_bound(first, last, b);
-                if (it != last && *it == b)
-                {
-                    slot = pairStart_[a] + label(it - first);
-                }
-            }
-
-            if (slot < 0)
-            {
-                keep.append(r);
-                continue;
-            }
-
-            pairState_[slot] = 1;
-            if (i < k)
-            {
-                pairSpring_[slot] = rec.collisionData();
-            }
-        }
-
-        if (keep.size() < pairRecords.size())
-        {
-            // The records left: those of pairs outside the arrays (keep
-            // is in record order)
-            label q = 0;
-            collisionRecordsInPlace::keepIf
-            (
-                pairRecords,
-                [&](const label r)
-                {
-                    if (q < keep.size() && keep[q] == r)
-                    {
-                        ++q;
-                        return true;
-                    }
-                    return false;
-                }
-            );
-        }
-    }
-
 }
 
 
 template<class CloudType>
 void Foam::BinnedCollision<CloudType>::returnHistory()
 {
-    const label nParcels = parcels_.size();
-    for (label i = 0; i < nParcels; ++i)
-    {
-        parcelType& pA = *parcels_[i];
-        for (label s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
-        {
-            if (!(pairState_[s] & 1))
-            {
-                continue;
-            }
-            parcelType& pB = *parcels_[pairNeighbours_[s]];
-
-            auto& recA =
-                pA.collisionRecords().matchPairRecord
-                (
-                    pB.origProc(),
-                    pB.origId()
-                );
-            recA.collisionData() = pairSpring_[s];
-            recA.setUnaccessed();
-
-            auto& recB =
-                pB.collisionRecords().matchPairRecord
-                (
-                    pA.origProc(),
-                    pA.origId()
-                );
-            recB.collisionData() = -pairSpring_[s];
-            recB.setUnaccessed();
-        }
-    }
-
-    for (label i = 0; i < nParcels; ++i)
-    {
-        collisionRecordsInPlace::sortByPartner
-        (
-            parcels_[i]->collisionRecords().pairRecords()
-        );
-    }
-
-    historyTaken_ = false;
-    arraysMatchRecords_ = true;
+    history_.giveBack(parcels_, pairList_);
 }
 
 
@@ -241,7 +67,7 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
 
     const label nParcels = parcels_.size();
 
-    if (historyTaken_)
+    if (history_.taken())
     {
         // The parcels' values in arrays (gatherParcels), one loop of the
         // model over the list, the forces added to the parcels (zero
@@ -265,8 +91,8 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
         };
         fastPairPtr->evaluatePairs
         (
-            arrays, pairStart_, pairNeighbours_, rangeSqr,
-            pairSpring_, pairState_, pairRoot_
+            arrays, pairList_.start(), pairList_.neighbours(), rangeSqr,
+            history_.spring(), history_.state(), history_.root()
         );
 
         for (label i = 0; i < nParcels; ++i)
@@ -277,14 +103,16 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
         }
     }
 
-    for (label i = 0; !historyTaken_ && i < nParcels; ++i)
+    const labelUList& start = pairList_.start();
+    const labelUList& neighbours = pairList_.neighbours();
+    for (label i = 0; !history_.taken() && i < nParcels; ++i)
     {
         const point& x = positions_[i];
         parcelType& pA = *parcels_[i];
 
-        for (label s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
+        for (label s = start[i]; s < start[i + 1]; ++s)
         {
-            const label j = pairNeighbours_[s];
+            const label j = neighbours[s];
             if (magSqr(positions_[j] - x) <= rangeSqr)
             {
                 if (fastPairPtr)
@@ -300,28 +128,33 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
     }
 
     // Real parcels against the halo copies from other processors
-    if (haloStart_.size() == nParcels + 1)
+    if (halo_.paired(nParcels))
     {
+        const labelUList& haloStart = halo_.start();
+        const labelUList& haloNeighbours = halo_.neighbours();
+        const UList<point>& haloPositions = halo_.positions();
+        PtrList<parcelType>& copies = halo_.copies();
+
         for (label i = 0; i < nParcels; ++i)
         {
             const point& x = positions_[i];
             parcelType& pA = *parcels_[i];
 
-            for (label s = haloStart_[i]; s < haloStart_[i + 1]; ++s)
+            for (label s = haloStart[i]; s < haloStart[i + 1]; ++s)
             {
-                const label h = haloNeighbours_[s];
-                if (magSqr(haloPositions_[h] - x) <= rangeSqr)
+                const label h = haloNeighbours[s];
+                if (magSqr(haloPositions[h] - x) <= rangeSqr)
                 {
                     if (fastPairPtr)
                     {
                         fastPairPtr->evaluatePair
                         (
-                            pA, halo_[h], x, haloPositions_[h]
+                            pA, copies[h], x, haloPositions[h]
                         );
                     }
                     else
                     {
-                        pairModel.evaluatePair(pA, halo_[h]);
+                        pairModel.evaluatePair(pA, copies[h]);
                     }
                 }
             }

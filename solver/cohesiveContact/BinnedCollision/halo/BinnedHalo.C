@@ -16,27 +16,35 @@ License
 
     You should have received a copy of the GNU General Public License
     along with fbald.  If not, see <http://www.gnu.org/licenses/>.
+
 \*---------------------------------------------------------------------------*/
 
-#include "BinnedCollision.H"
+#include "BinnedHalo.H"
+#include "polyMesh.H"
 #include "PstreamBuffers.H"
 #include "vectorTensorTransform.H"
+#include "binGrid.H"
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-template<class CloudType>
-void Foam::BinnedCollision<CloudType>::buildSendLists()
+template<class ParcelType>
+void Foam::BinnedHalo<ParcelType>::buildSendLists
+(
+    const polyMesh& mesh,
+    const UList<point>& positions,
+    const scalar listRange
+)
 {
     const label nProcs = Pstream::nProcs();
     const label myProc = Pstream::myProcNo();
 
     procBounds_.setSize(nProcs);
-    procBounds_[myProc] = boundBox(this->owner().mesh().points(), false);
+    procBounds_[myProc] = boundBox(mesh.points(), false);
     Pstream::gatherList(procBounds_);
     Pstream::scatterList(procBounds_);
 
     // Within range now, and still within range after moving skin/2
-    const scalar rangeSqr = sqr(maxInteractionDistance_ + skin_);
+    const scalar rangeSqr = sqr(listRange);
 
     sendLists_.setSize(nProcs);
     forAll(sendLists_, proci)
@@ -46,14 +54,14 @@ void Foam::BinnedCollision<CloudType>::buildSendLists()
         {
             continue;
         }
-        forAll(positions_, i)
+        forAll(positions, i)
         {
             if
             (
                 binnedCollisionDetail::distanceSqr
                 (
                     procBounds_[proci],
-                    positions_[i]
+                    positions[i]
                 ) < rangeSqr
             )
             {
@@ -64,10 +72,14 @@ void Foam::BinnedCollision<CloudType>::buildSendLists()
 }
 
 
-template<class CloudType>
-void Foam::BinnedCollision<CloudType>::exchangeHalo()
+template<class ParcelType>
+void Foam::BinnedHalo<ParcelType>::exchange
+(
+    const polyMesh& mesh,
+    const UList<ParcelType*>& parcels,
+    const UList<point>& positions
+)
 {
-    const polyMesh& mesh = this->owner().mesh();
     const label myProc = Pstream::myProcNo();
     const vectorTensorTransform identity;
 
@@ -86,21 +98,21 @@ void Foam::BinnedCollision<CloudType>::exchangeHalo()
         {
             // A copy with its position stored in place of the barycentric
             // coordinates, as pairCollision refers particles
-            autoPtr<particle> copy(parcels_[i]->clone());
-            parcelType& q = refCast<parcelType>(copy());
+            autoPtr<particle> copy(parcels[i]->clone());
+            ParcelType& q = refCast<ParcelType>(copy());
             q.prepareForInteractionListReferral(identity);
             // The position this sub-step sees (Cartesian sub-cycles move
             // parcels without updating their barycentric coordinates)
-            toProc << q << positions_[i];
+            toProc << q << positions[i];
         }
     }
 
     pBufs.finishedSends();
 
-    halo_.clear();
-    haloPositions_.clear();
+    copies_.clear();
+    positions_.clear();
 
-    DynamicList<parcelType*> received;
+    DynamicList<ParcelType*> received;
     forAll(sendLists_, proci)
     {
         if (proci == myProc)
@@ -112,26 +124,30 @@ void Foam::BinnedCollision<CloudType>::exchangeHalo()
         fromProc >> n;
         for (label k = 0; k < n; ++k)
         {
-            parcelType* qPtr =
-                typename parcelType::iNew(mesh)(fromProc).ptr();
+            ParcelType* qPtr =
+                typename ParcelType::iNew(mesh)(fromProc).ptr();
             point x;
             fromProc >> x;
-            haloPositions_.append(x);
+            positions_.append(x);
             qPtr->correctAfterInteractionListReferral(0);
             received.append(qPtr);
         }
     }
 
-    halo_.setSize(received.size());
+    copies_.setSize(received.size());
     forAll(received, h)
     {
-        halo_.set(h, received[h]);
+        copies_.set(h, received[h]);
     }
 }
 
 
-template<class CloudType>
-void Foam::BinnedCollision<CloudType>::updateHalo()
+template<class ParcelType>
+void Foam::BinnedHalo<ParcelType>::update
+(
+    const UList<ParcelType*>& parcels,
+    const UList<point>& positions
+)
 {
     const label myProc = Pstream::myProcNo();
 
@@ -147,8 +163,8 @@ void Foam::BinnedCollision<CloudType>::updateHalo()
         List<vector> state(3*send.size());
         forAll(send, k)
         {
-            const parcelType& p = *parcels_[send[k]];
-            state[3*k] = positions_[send[k]];
+            const ParcelType& p = *parcels[send[k]];
+            state[3*k] = positions[send[k]];
             state[3*k + 1] = p.U();
             state[3*k + 2] = p.angularMomentum();
         }
@@ -169,7 +185,7 @@ void Foam::BinnedCollision<CloudType>::updateHalo()
         UIPstream fromProc(proci, pBufs);
         const List<vector> state(fromProc);
         const label n = state.size()/3;
-        if (h + n > halo_.size())
+        if (h + n > copies_.size())
         {
             FatalErrorInFunction
                 << "processor " << proci << " sent " << n
@@ -178,28 +194,32 @@ void Foam::BinnedCollision<CloudType>::updateHalo()
         }
         for (label k = 0; k < n; ++k, ++h)
         {
-            haloPositions_[h] = state[3*k];
-            halo_[h].U() = state[3*k + 1];
-            halo_[h].angularMomentum() = state[3*k + 2];
+            positions_[h] = state[3*k];
+            copies_[h].U() = state[3*k + 1];
+            copies_[h].angularMomentum() = state[3*k + 2];
         }
     }
-    if (h != halo_.size())
+    if (h != copies_.size())
     {
         FatalErrorInFunction
-            << "received " << h << " halo states for " << halo_.size()
+            << "received " << h << " halo states for " << copies_.size()
             << " halo copies" << abort(FatalError);
     }
 }
 
 
-template<class CloudType>
-void Foam::BinnedCollision<CloudType>::buildHaloLists()
+template<class ParcelType>
+void Foam::BinnedHalo<ParcelType>::buildPairs
+(
+    const UList<point>& positions,
+    const scalar listRange
+)
 {
-    const scalar listRangeSqr = sqr(maxInteractionDistance_ + skin_);
-    const label nParcels = parcels_.size();
+    const scalar listRangeSqr = sqr(listRange);
+    const label nParcels = positions.size();
 
     // Only parcels that other processors see can meet their halo copies
-    boolList nearBoundary(nParcels, false);
+    boolList nearBoundary(max(nParcels, label(0)), false);
     forAll(sendLists_, proci)
     {
         for (const label i : sendLists_[proci])
@@ -208,32 +228,25 @@ void Foam::BinnedCollision<CloudType>::buildHaloLists()
         }
     }
 
-    haloStart_.setSize(nParcels + 1);
-    haloNeighbours_.clear();
+    start_.setSize(nParcels + 1);
+    neighbours_.clear();
     for (label i = 0; i < nParcels; ++i)
     {
-        haloStart_[i] = haloNeighbours_.size();
+        start_[i] = neighbours_.size();
         if (!nearBoundary[i])
         {
             continue;
         }
-        const point& x = positions_[i];
-        forAll(haloPositions_, h)
+        const point& x = positions[i];
+        forAll(positions_, h)
         {
-            if (magSqr(haloPositions_[h] - x) < listRangeSqr)
+            if (magSqr(positions_[h] - x) < listRangeSqr)
             {
-                haloNeighbours_.append(h);
+                neighbours_.append(h);
             }
         }
     }
-    haloStart_[nParcels] = haloNeighbours_.size();
-
-    if (debug)
-    {
-        Pout<< "    " << typeName << ": " << halo_.size()
-            << " halo copies, " << haloNeighbours_.size()
-            << " listed real-halo pairs" << endl;
-    }
+    start_[nParcels] = neighbours_.size();
 }
 
 

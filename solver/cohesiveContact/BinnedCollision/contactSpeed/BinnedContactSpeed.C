@@ -16,35 +16,39 @@ License
 
     You should have received a copy of the GNU General Public License
     along with fbald.  If not, see <http://www.gnu.org/licenses/>.
+
 \*---------------------------------------------------------------------------*/
 
-#include "BinnedCollision.H"
+#include "BinnedContactSpeed.H"
+#include "binGrid.H"
 #include "PstreamBuffers.H"
+#include "DynamicList.H"
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::scalar Foam::BinnedCollision<CloudType>::contactSpeed
+Foam::scalar Foam::BinnedContactSpeed<CloudType>::fastestToTouch
 (
+    const CloudType& cloud,
     const scalar separation
-) const
+)
 {
     using binnedCollisionDetail::binGrid;
     using binnedCollisionDetail::distanceSqr;
 
-    const polyMesh& mesh = this->owner().mesh();
-    const scalar dt = this->owner().time().deltaTValue();
+    const polyMesh& mesh = cloud.mesh();
+    const scalar dt = cloud.time().deltaTValue();
 
     // Each parcel's position, radius, travel speed |U| and contact speed
     // |U| + |omega| r (what the Hertz bound takes), then those of other
     // processors' parcels near this one
-    DynamicList<point> x(this->owner().size());
-    DynamicList<scalar> r(this->owner().size());
-    DynamicList<scalar> u(this->owner().size());
-    DynamicList<scalar> s(this->owner().size());
+    DynamicList<point> x(cloud.size());
+    DynamicList<scalar> r(cloud.size());
+    DynamicList<scalar> u(cloud.size());
+    DynamicList<scalar> s(cloud.size());
     scalar uMax = 0;
     scalar rMax = 0;
-    for (const parcelType& p : this->owner())
+    for (const auto& p : cloud)
     {
         x.append(p.position());
         r.append(0.5*p.d());

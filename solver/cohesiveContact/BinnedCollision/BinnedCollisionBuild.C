@@ -20,8 +20,7 @@ License
 
 #include "BinnedCollision.H"
 #include "profiling.H"
-
-#include <algorithm>
+#include "WallModel.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -68,7 +67,6 @@ void Foam::BinnedCollision<CloudType>::buildLists
 
     const label nParcels = parcels_.size();
     const scalar listRange = maxInteractionDistance_ + skin_;
-    const scalar listRangeSqr = sqr(listRange);
 
     // Bins over the parcels only (a bed fills a small part of its column);
     // wall faces outside these bins have no candidates
@@ -97,83 +95,32 @@ void Foam::BinnedCollision<CloudType>::buildLists
 
     if (pairs)
     {
-        buildPositions_ = positions_;
-        arraysMatchRecords_ = false;
-    }
-    if (walls)
-    {
-        wallBuildPositions_ = positions_;
-    }
-
-    // Half neighbour list: j > i within the list range
-    if (pairs)
-    {
         addProfiling(pairList, "binnedCollision::lists::pairs");
-        pairStart_.setSize(nParcels + 1);
-        pairNeighbours_.clear();
-        forAll(positions_, i)
-        {
-            pairStart_[i] = pairNeighbours_.size();
-            const point& x = positions_[i];
-            const label bi = grid.index(x.x(), 0);
-            const label bj = grid.index(x.y(), 1);
-            const label bk = grid.index(x.z(), 2);
-
-            for (label k = max(bk - 1, 0); k <= min(bk + 1, grid.n[2] - 1); ++k)
-            {
-                for
-                (
-                    label j = max(bj - 1, 0);
-                    j <= min(bj + 1, grid.n[1] - 1);
-                    ++j
-                )
-                {
-                    for
-                    (
-                        label ii = max(bi - 1, 0);
-                        ii <= min(bi + 1, grid.n[0] - 1);
-                        ++ii
-                    )
-                    {
-                        const label b = grid.bin(ii, j, k);
-                        for (label s = binStart[b]; s < binStart[b + 1]; ++s)
-                        {
-                            const label other = binParcels[s];
-                            if
-                            (
-                                other > i
-                             && magSqr(positions_[other] - x) < listRangeSqr
-                            )
-                            {
-                                pairNeighbours_.append(other);
-                            }
-                        }
-                    }
-                }
-            }
-
-            // Ascending order: the parcels are visited in memory order
-            SubList<label> row
-            (
-                pairNeighbours_,
-                pairNeighbours_.size() - pairStart_[i],
-                pairStart_[i]
-            );
-            std::sort(row.begin(), row.end());
-        }
-        pairStart_[nParcels] = pairNeighbours_.size();
+        history_.invalidate();
+        pairList_.build(grid, binStart, binParcels, positions_, listRange);
     }
 
     if (walls)
     {
         addProfiling(wallList, "binnedCollision::lists::walls");
-        buildWallLists(grid, binStart, binParcels, parcelBb);
+
+        // A parcel's reach: its effective radius plus the skin
+        scalarList reach(nParcels);
+        forAll(parcels_, i)
+        {
+            reach[i] = wallModel_->pREff(*parcels_[i]) + skin_;
+        }
+        walls_.build
+        (
+            this->owner().mesh(), grid, binStart, binParcels, parcelBb,
+            positions_, reach
+        );
     }
 
     if (pairs && Pstream::parRun())
     {
         addProfiling(sendList, "binnedCollision::lists::send");
-        buildSendLists();
+        halo_.buildSendLists(this->owner().mesh(), positions_, listRange);
     }
 
     valid_ = true;
@@ -187,8 +134,8 @@ void Foam::BinnedCollision<CloudType>::buildLists
         Info<< "    " << typeName << ": " << (pairs ? "" : "wall ")
             << "list build " << nBuilds_ << " at sub-step " << nSteps_
             << ": " << nParcels << " parcels, "
-            << pairNeighbours_.size() << " listed pairs, "
-            << wallNeighbours_.size() << " parcel-wall face candidates, "
+            << pairList_.size() << " listed pairs, "
+            << walls_.neighbours().size() << " parcel-wall face candidates, "
             << nBins << " bins" << endl;
     }
 }
