@@ -312,17 +312,10 @@ Foam::ultrasonicWallDisplacementPointPatchVectorField::find
     const word& fieldName
 )
 {
-    const pointVectorField* fieldPtr =
-        mesh.findObject<pointVectorField>(fieldName);
-
-    if (!fieldPtr || patchi < 0)
-    {
-        return nullptr;
-    }
-
-    return isA<ultrasonicWallDisplacementPointPatchVectorField>
+    // The interface's lookup, narrowed to this condition
+    return dynamic_cast<const ultrasonicWallDisplacementPointPatchVectorField*>
     (
-        fieldPtr->boundaryField()[patchi]
+        analyticWallMotion::find(mesh, patchi, fieldName)
     );
 }
 
