@@ -56,7 +56,7 @@ def test_rules(tmp_path, fidelity):
         assert p["gasModel"] == ("incompressible" if a == 0 else "barotropic")
         assert p["vibrationStart"] == pytest.approx(start)
         periods = lib["fidelity"][fidelity].get("vibrationPeriods")
-        end = {"study": 0.22}.get(fidelity, 0.7) if periods is None else start + periods / f
+        end = {"study": 0.17}.get(fidelity, 0.7) if periods is None else start + periods / f
         assert p["endTime"] == pytest.approx(end, rel=1e-9)
     if fidelity == "paper":
         p = read_parameters(tmp_path / "f20kHz_A20um")
