@@ -27,7 +27,8 @@ from .parameters import PARAMETERS, read_parameters
 RECORD = ".fbald-inputs"
 FOLDERS = ("system", "constant", "0")
 #: what running writes among the inputs (fbald run, blockMesh, fbald packing)
-WRITTEN = ("constant/polyMesh/", "constant/kinematicCloudPositions", "system/decomposeParDict")
+WRITTEN = ("constant/polyMesh/", "constant/kinematicCloudPositions", "system/decomposeParDict",
+           "constant/cellDecomposition")
 MONITORS = ROOT / "postProcessing"
 #: endTime may change (later than the results): the run resumes to it
 RESUMABLE = ("endTime",)

@@ -26,3 +26,57 @@ def test_layout(ranks, expected):
 def test_layout_refused(ranks):
     with pytest.raises(DecompositionError, match=f"-np {ranks}: "):
         layout(ranks, *MESH)
+
+
+# ------------------------------------------------ slabs balanced on the work
+import itertools  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from fbald.decomposition import balanced_cuts  # noqa: E402
+
+
+def brute_force_cuts(weights, parts):
+    """The cuts (as balanced_cuts returns them) of the least heaviest slab,
+    by trying every placement."""
+    best = None
+    for cuts in itertools.combinations(range(1, len(weights)), parts - 1):
+        bounds = [0, *cuts, len(weights)]
+        heaviest = max(sum(weights[a:b]) for a, b in zip(bounds[:-1], bounds[1:]))
+        if best is None or heaviest < best[0] - 1e-12:
+            best = (heaviest, list(cuts))
+    return best
+
+
+@pytest.mark.parametrize("seed, layers, parts", [(1, 15, 2), (2, 15, 3), (3, 8, 4), (4, 12, 2)])
+def test_balanced_cuts_near_the_best_split(seed, layers, parts):
+    """The cuts at each slab's share of the total: the heaviest slab is within
+    one layer's weight of the best placement found by trying them all, and
+    every slab keeps at least one layer."""
+    rng = np.random.default_rng(seed)
+    w = rng.uniform(0.5, 3.0, layers)
+    cuts = balanced_cuts(w, parts)
+    bounds = [0, *cuts, layers]
+    slabs = [w[a:b].sum() for a, b in zip(bounds[:-1], bounds[1:])]
+    assert all(b > a for a, b in zip(bounds[:-1], bounds[1:]))
+    best, _ = brute_force_cuts(list(w), parts)
+    assert max(slabs) <= best + w.max()
+
+
+def test_balanced_cuts_on_a_bed_against_the_wall():
+    """15 equal cell layers (200 cells, weight 4 each), the particles
+    crowded toward x = 0: 2 slabs cut where the halves of the total work
+    meet, not at the middle layer as equal cell counts would."""
+    particles = np.array([3000, 2600, 2000, 1600, 1400, 1200, 1100, 1000,
+                          1000, 1000, 1000, 1000, 1000, 1000, 1100])
+    w = particles + 4.0 * 200
+    cuts = balanced_cuts(w, 2)
+    half = w.sum() / 2
+    assert cuts == [int(np.argmin(np.abs(np.cumsum(w) - half))) + 1]
+    assert cuts == [6]          # cumulative work 16,600 against a half of 16,500
+
+
+@pytest.mark.parametrize("parts, layers", [(0, 5), (6, 5)])
+def test_balanced_cuts_refused(parts, layers):
+    with pytest.raises(DecompositionError, match=f"{parts} slabs of {layers} cell layers"):
+        balanced_cuts(np.ones(layers), parts)

@@ -104,6 +104,29 @@ def test_parallel_run_reaches_the_end(runs):
     assert "(2 1 1)" in (parallel / "system" / "decomposeParDict").read_text()
 
 
+def test_ranks_hold_whole_layers_and_equal_work(runs):
+    """fbald run decomposes on the work (fbald.decomposition): each x layer
+    of cells wholly on one rank, and the ranks' work at the start (the
+    packing's particles plus GAS_CELL_WEIGHT a cell) equal to within the
+    heaviest layer's."""
+    from fbald.decomposition import GAS_CELL_WEIGHT
+    _, parallel = runs
+    assert "manual" in (parallel / "system" / "decomposeParDict").read_text()
+    ranks = readers.read_list(parallel / "constant" / "cellDecomposition").astype(int)
+    cc = readers.cell_centres(parallel)
+    layer = np.unique(np.round(cc[:, 0], 12), return_inverse=True)[1]
+    for k in np.unique(layer):
+        assert len(np.unique(ranks[layer == k])) == 1, f"x layer {k} split"
+    xyz = readers.read_list(parallel / "constant" / "kinematicCloudPositions", 3)
+    edges = np.unique(np.round(cc[:, 0], 12))
+    p_layer = np.searchsorted(0.5 * (edges[1:] + edges[:-1]), xyz[:, 0])
+    w_layer = (np.bincount(p_layer, minlength=len(edges))
+               + GAS_CELL_WEIGHT * np.bincount(layer, minlength=len(edges)))
+    rank_of_layer = np.array([ranks[layer == k][0] for k in range(len(edges))])
+    work = np.bincount(rank_of_layer, weights=w_layer, minlength=2)
+    assert abs(work[0] - work[1]) <= w_layer.max(), work
+
+
 def test_particles_conserved_across_ranks(runs):
     """At every written time each injected particle is on exactly one rank,
     both ranks hold particles, and the log's counts balance at every step."""
