@@ -47,7 +47,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import math
 import os
 import re
 import resource
@@ -302,11 +301,11 @@ def project(rows: list[dict]) -> tuple[list[dict], list[str]]:
         eff2 = {c: efficiency(by[(c, 1)], by[(c, 2)])[0] for c, _ in parts}
         for cores in (16, 64):
             n = layout(cores, *PAPER["cells"])
-            # the ranks that hold bed: z-splits put the packed bed (bottom
-            # bed_cells_z cells) on the lowest layer of ranks only
-            layer = PAPER["cells"][2] / n[2]
-            bed_layers = max(1, math.ceil(PAPER["bed_cells_z"] / layer))
-            bed_share = bed_layers / n[2]
+            # the ranks that hold bed: fbald.decomposition cuts z between
+            # cell layers on the particles' work, so at the start every layer
+            # of ranks holds part of the packed bed (an even z split would
+            # leave it, the bottom bed_cells_z cells, on the lowest layer)
+            bed_share = 1.0
             # A: the measured 2-rank efficiency holds at this core count
             held = sum(n_s * by[(c, 1)][SERIAL_COST] * PAPER["particles"]
                        * by[(c, 1)]["sub_cycles"] / (cores * eff2[c]) for c, n_s in parts)
@@ -381,8 +380,10 @@ def write(rows: list[dict], proj: list[dict], notes: list[str], args) -> None:
                   "at 16 and 64 cores.",
                   "- **B (bounded)**: the 2-rank loss 1/E2 - 1 grows in proportion to the "
                   "processor faces per cell of a rank (surface to volume of the decomposition "
-                  "fbald picks), and when the layout splits z the particle work sits on the "
-                  "layer of ranks holding the packed bed (its bottom 14 cells, 2.7 mm) only: "
+                  "fbald picks); fbald cuts the slabs between cell layers on the work, so "
+                  "every rank starts with part of the bed (bed share 1; an even z split "
+                  "would leave the packed bed, its bottom 14 cells, on the lowest layer of "
+                  "ranks; as the bed expands in a run the balance of the start fades): "
                   "time = serial x (1 + loss) / (cores x bed share).", "",
                   "| case | cores | layout | serial (h) | ideal, E = 1 (h) | A (h) | A: efficiency | "
                   "B (h) | B: efficiency | halo per cell vs 2 ranks | ranks holding bed |",
