@@ -118,9 +118,9 @@ def work_balanced(case: Path, n: tuple[int, int, int]) -> np.ndarray | None:
     cc = readers.cell_centres(case)
     part = np.zeros((len(cc), 3), dtype=int)
     for d in range(3):
-        layers = np.unique(np.round(cc[:, d], 12))
         if n[d] == 1:
             continue
+        layers = np.unique(np.round(cc[:, d], 12))
         if len(layers) < n[d]:
             return None
         edges = 0.5 * (layers[1:] + layers[:-1])

@@ -93,16 +93,24 @@ def steady_before_wall(t: np.ndarray, y: np.ndarray, p: dict) -> float | None:
     return stationarity.steady_since(t[keep], y[keep])
 
 
+def bed_height_series(case: Path, p: dict) -> pd.DataFrame | None:
+    """The bedHeight monitor's bed height (m) over time: the top of the
+    highest cell above the threshold; None without the monitor."""
+    ext = readers.read_dat(case, "bedHeight", "fieldExtents.dat")
+    if ext is None or ext.shape[1] < 7:
+        return None
+    dz = float(p["vibratingHeight"]) / float(p["nzVibrating"])
+    return pd.DataFrame({"time": ext["time"], "height": ext["c6"] + 0.5 * dz})
+
+
 def monitor_series(case: Path, p: dict, a: CaseAnalysis) -> None:
     """The monitors' time series: pressure drop, bed height, cloud."""
     dp = readers.read_dat(case, "pressureDrop", "fieldValueDelta.dat")
     if dp is not None:
         a.pressure = pd.DataFrame({"time": dp["time"], "dp": dp["c1"]})
-    ext = readers.read_dat(case, "bedHeight", "fieldExtents.dat")
-    if ext is not None and ext.shape[1] >= 7:
-        # the top of the highest cell above the threshold
-        dz = float(p["vibratingHeight"]) / float(p["nzVibrating"])
-        a.bed = pd.DataFrame({"time": ext["time"], "height": ext["c6"] + 0.5 * dz})
+    bed = bed_height_series(case, p)
+    if bed is not None:
+        a.bed = bed
     cl = readers.read_dat(case, "cloudStatistics", "kinematicCloud.dat")
     if cl is not None:
         mass = cl["c2"].to_numpy()

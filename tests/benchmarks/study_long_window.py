@@ -39,19 +39,16 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from fbald.parameters import read_parameters  # noqa: E402
-from fbald.post import readers  # noqa: E402
+from fbald.post.case import bed_height_series  # noqa: E402
 
 RESULTS = HERE / "results"
 QUANTITIES = {"dp": "Δp", "bed": "bed height", "cn": "mean CN"}
 
 
 def bed_height(case: Path) -> pd.DataFrame:
-    """The bedHeight monitor as the report reads it (the top of the highest
-    cell above the threshold), mm."""
-    p = read_parameters(case)
-    ext = readers.read_dat(case, "bedHeight", "fieldExtents.dat")
-    dz = float(p["vibratingHeight"]) / float(p["nzVibrating"])
-    return pd.DataFrame({"time": ext["time"], "height": (ext["c6"] + 0.5 * dz) * 1e3})
+    """The bedHeight monitor as the report reads it, mm."""
+    bed = bed_height_series(case, read_parameters(case))
+    return bed.assign(height=bed["height"] * 1e3)
 
 
 def binned(t: np.ndarray, y: np.ndarray, edges: np.ndarray) -> list[float]:
