@@ -130,7 +130,7 @@ def main() -> int:
             return 2
     starts = [float(s) for s in args.starts.split(",")]
 
-    tables, judged, costs, taus, curves = [], [], [], [], {}
+    judged, costs, taus, curves = [], [], [], {}
     end = 0.0
     print(f"study_long_fluidization: analysing {len(args.cases)} cases", file=sys.stderr, flush=True)
     # every written time's contacts: minutes a case, one core each
@@ -164,14 +164,14 @@ def main() -> int:
                 np.polyfit(tz[tz >= args.late], z50[tz >= args.late], 1)[0] * 1e3)) + " |")
         costs.append(f"| {case.name} | " + "; ".join(
             f"{a0:.3f}-{a1:.3f} s: {c:.2f}" for a0, a1, c in cpu_per_ms(case)) + " |")
-        tables.append((case.name, series, (tz, z50, z90), curves[case.name]["elu"]))
 
     edges = np.arange(0.0, end + 0.5 * args.bin, args.bin)
     labels = [f"{a * 1e3:.0f}" for a in edges[:-1]]
     head = ["| case | quantity | " + " | ".join(labels) + " |",
             "|---|---|" + "---|" * len(labels)]
     rows = []
-    for name, series, (tz, z50, z90), (te, elu) in tables:
+    for name, c in curves.items():
+        series, (tz, z50, z90), (te, elu) = c["series"], c["z"], c["elu"]
         for label, (t, y), scale, digits in (
                 ("Δp (Pa)", series["dp"], 1.0, 3),
                 ("bed height, monitor (mm)", series["bed"], 1e3, 3),
