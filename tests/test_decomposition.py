@@ -71,9 +71,9 @@ def test_balanced_cuts_on_a_bed_against_the_wall():
                           1000, 1000, 1000, 1000, 1000, 1000, 1100])
     w = particles + 4.0 * 200
     cuts = balanced_cuts(w, 2)
-    half = w.sum() / 2
-    assert cuts == [int(np.argmin(np.abs(np.cumsum(w) - half))) + 1]
-    assert cuts == [6]          # cumulative work 16,600 against a half of 16,500
+    # by hand: the first six layers carry 3,800 + 3,400 + 2,800 + 2,400
+    # + 2,200 + 2,000 = 16,600 of 33,000 (five: 14,600)
+    assert cuts == [6]
 
 
 @pytest.mark.parametrize("parts, layers", [(0, 5), (6, 5)])
