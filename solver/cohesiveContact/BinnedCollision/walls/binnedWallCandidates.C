@@ -94,6 +94,7 @@ void Foam::binnedWallCandidates::build
     const labelList& patchID = mesh.boundaryMesh().patchID();
 
     buildPositions_ = positions;
+    buildOffset_ = patchOffset_;
 
     faces_.clear();
     for (const polyPatch& patch : mesh.boundaryMesh())
@@ -243,6 +244,14 @@ Foam::scalar Foam::binnedWallCandidates::staleness
     {
         parcelDispSqr =
             max(parcelDispSqr, magSqr(positions[i] - buildPositions_[i]));
+    }
+
+    // Mesh points that never moved (polyMesh::moving() stays set once they
+    // have) and offsets as at the build: every face point is where the
+    // build saw it, bit for bit, so the loop below would give 0
+    if (!mesh.moving() && patchOffset_ == buildOffset_)
+    {
+        return sqrt(parcelDispSqr);
     }
 
     // Each face point where the DEM sees it now (mesh point plus its

@@ -91,6 +91,9 @@ class binnedWallCandidates
         scalarList faceEnvelope_;
         DynamicList<point> buildPoints_;
 
+        //- The patches' offsets at the build
+        List<vector> buildOffset_;
+
         //- The parcels' positions at the build
         DynamicList<point> buildPositions_;
 
