@@ -98,9 +98,13 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
     const label n = this->owner().size();
     bool same = (parcels_.size() == n);
 
-    // With the fast-path pair loop, what it reads, in the same pass
+    // With the fast-path pair loop, what it reads, in the same pass; within
+    // the Cartesian sub-cycles of a fluid step (history in the arrays) the
+    // radii, masses and moments of inertia stay those of its first
+    // sub-step: sizes and densities do not change there
     const bool flat = useFlatHistory();
-    if (flat)
+    bool sizesKept = flat && history_.taken() && same;
+    if (flat && !sizesKept)
     {
         parcelU_.setSize(n);
         parcelOmega_.setSize(n);
@@ -115,7 +119,13 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
             externalPositions_ ? (*externalPositions_)[k] : p.position();
         p.f() = Zero;
         p.torque() = Zero;
-        if (flat)
+        if (sizesKept)
+        {
+            // p.omega() is angularMomentum/momentOfInertia()
+            parcelU_[i] = p.U();
+            parcelOmega_[i] = p.angularMomentum()/parcelI_[i];
+        }
+        else if (flat)
         {
             parcelU_[i] = p.U();
             parcelOmega_[i] = p.omega();
@@ -144,6 +154,8 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
 
     if (!same)
     {
+        // (the arrays have n entries: sizesKept needed as many parcels)
+        sizesKept = false;
         history_.invalidate();
         parcels_.setSize(n);
         origIds_.setSize(n);
