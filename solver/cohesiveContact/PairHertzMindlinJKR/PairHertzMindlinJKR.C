@@ -491,7 +491,10 @@ void Foam::PairHertzMindlinJKR<CloudType>::evaluatePair
 }
 
 
+// The contact law inlined into the loop (GCC keeps evaluateContact and
+// tangentialForce out of line otherwise: a call per listed pair)
 template<class CloudType>
+__attribute__((flatten))
 void Foam::PairHertzMindlinJKR<CloudType>::evaluatePairs
 (
     const CartesianParcels<typename CloudType::parcelType>& parcels,
@@ -536,7 +539,7 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
     const scalar rA = pair.rA();
     const scalar rB = pair.rB();
     const scalar rSum = rA + rB;
-    const scalar Rstar = rA*rB/rSum;
+    const scalar Rstar = RStar_(rA, rB, [&]{ return rA*rB/rSum; });
     const scalar distSqr = magSqr(r_AB);
 
     // Separated pairs, most of the candidates, leave on the squared
@@ -576,16 +579,20 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
     const scalar forceCoeff = this->forceCoeff(pair.pA(), pair.pB());
     const vector n = r_AB*(1.0/(dist + VSMALL));
     const vector U_AB = pair.UA() - pair.UB();
-    const scalar mStar = pair.mA()*pair.mB()/(pair.mA() + pair.mB());
+    const scalar mA = pair.mA();
+    const scalar mB = pair.mB();
+    const scalar sqrtSnMStar =
+        sqrtSnMStar_(mA, mB, [&]{ return sqrt(2.0*Estar_*mA*mB/(mA + mB)); });
     const scalar deltaT = this->owner().mesh().time().deltaTValue();
 
     // Eq 11 (with gamma > 0 in the root x = sqrt(a), x^3 = a^(3/2))
     cacheRstar(Rstar);
     scalar a = 0;
+    scalar x = 0;
     scalar FJKR = 0;
     if (gamma_ > 0)
     {
-        const scalar x =
+        x =
             JKRContactLaw::contactRootCohesive
             (
                 delta, Rstar, invRstar_, c_, cbrtcR_, history.root()
@@ -607,9 +614,10 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
     const scalar rS =
         edem ? sqrt(Rstar*max(delta, scalar(0))) : a;
 
-    // Damping (eq 13)
-    const scalar Sn = 2.0*Estar_*rS;
-    const scalar etaN = dampCoeff_*sqrt(Sn*mStar);
+    // Damping (eq 13), sqrt(S_n m*) = sqrt(2 E* m*) sqrt(r_s), with
+    // sqrt(r_s) the root x itself when r_s = a = x^2
+    const scalar sqrtRS = (!edem && gamma_ > 0) ? x : sqrt(rS);
+    const scalar etaN = dampCoeff_*sqrtSnMStar*sqrtRS;
 
     const vector fN_AB = (FJKR - etaN*(U_AB & n))*n;
 
@@ -640,7 +648,8 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
     const vector tR_AB =
         JKRContactLaw::rollingTorque
         (
-            wRel, muR_, load, Rstar, IA*IB/(IA + IB), deltaT
+            wRel, muR_, load, Rstar,
+            IStar_(IA, IB, [&]{ return IA*IB/(IA + IB); }), deltaT
         );
 
     const vector f_AB = forceCoeff*(fN_AB + fT_AB);

@@ -201,6 +201,36 @@ class PairHertzMindlinJKR
         mutable scalar hertzCoeff_;
         scalar cohesionCoeff_;
 
+        //- A value made of the two parcels' values a, b, kept for the last
+        //  pair asked (a monodisperse bed asks for one pair only: no
+        //  division or root per contact for it)
+        class lastPair
+        {
+            scalar a_ = -1;
+            scalar b_ = -1;
+            scalar value_ = 0;
+
+        public:
+
+            template<class Make>
+            scalar operator()(const scalar a, const scalar b, const Make& make)
+            {
+                if (a != a_ || b != b_)
+                {
+                    a_ = a;
+                    b_ = b;
+                    value_ = make();
+                }
+                return value_;
+            }
+        };
+
+        //- R* = rA rB/(rA + rB), sqrt(2 E* m*) of the normal damping and
+        //  I* = IA IB/(IA + IB) of the rolling resistance
+        mutable lastPair RStar_;
+        mutable lastPair sqrtSnMStar_;
+        mutable lastPair IStar_;
+
         //- 2 sqrt(5/6) |beta| of eqs 13-14, and sqrt(S_t/S_n) =
         //  sqrt(4 G*/E*), so that eta_t = eta_n sqrt(S_t/S_n)
         scalar dampCoeff_;
