@@ -95,7 +95,8 @@ void Foam::BinnedCollision<CloudType>::pairInteraction()
             history_.spring(), history_.state(), history_.root()
         );
 
-        for (label i = 0; i < nParcels; ++i)
+        // In the cloud's order, the order of the parcels in memory
+        for (const label i : engineIndex_)
         {
             parcelType& p = *parcels_[i];
             p.f() = parcelF_[i];

@@ -287,8 +287,13 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
     enginePtr->setPositions(&x_);
 
     // Symplectic leapfrog as upstream's moveCollide: half kick with the
-    // stored contact force, drift and fluid forces, contacts, half kick
+    // stored contact force, drift and fluid forces, contacts, half kick.
+    // A sub-step's closing half kick runs in the same pass over the
+    // parcels as the next one's opening half kick (nothing reads the
+    // parcels between them): one pass fewer a sub-step
     subCycleTime subCycle(time, nSubCycles);
+    bool closeKick = false;
+    scalar dtClose = 0;
     while (!(++subCycle).end())
     {
         const scalar dt = time.deltaTValue();
@@ -297,6 +302,12 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
         forAll(parcels_, i)
         {
             parcelType& p = *parcels_[i];
+
+            if (closeKick)
+            {
+                p.U() += 0.5*dtClose*p.f()/p.mass();
+                p.angularMomentum() += 0.5*dtClose*p.torque();
+            }
 
             p.U() += 0.5*dt*p.f()/p.mass();
             p.angularMomentum() += 0.5*dt*p.torque();
@@ -328,12 +339,16 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
 
         this->collision().collide();
 
-        for (parcelType* pPtr : parcels_)
-        {
-            parcelType& p = *pPtr;
-            p.U() += 0.5*dt*p.f()/p.mass();
-            p.angularMomentum() += 0.5*dt*p.torque();
-        }
+        closeKick = true;
+        dtClose = dt;
+    }
+
+    // The last sub-step's closing half kick
+    for (parcelType* pPtr : parcels_)
+    {
+        parcelType& p = *pPtr;
+        p.U() += 0.5*dtClose*p.f()/p.mass();
+        p.angularMomentum() += 0.5*dtClose*p.torque();
     }
     subCycle.endSubCycle();
 
