@@ -202,16 +202,23 @@ inline Foam::vector Foam::JKRContactLaw::rollingTorque
     scalar deltaT
 )
 {
-    const scalar wMag = mag(omegaRel);
+    const scalar wSqr = magSqr(omegaRel);
 
-    if (muR <= 0 || N <= 0 || wMag < VSMALL)
+    if (muR <= 0 || N <= 0 || wSqr <= 0)
     {
         return Zero;
     }
 
-    const scalar T = min(muR*N*Rstar, Istar*wMag/deltaT);
+    // T = min(muR N R*, I* |w|/deltaT) along -w/|w|: below the limit the
+    // torque that stops w, -I* w/deltaT, needs no |w| (compared squared)
+    const scalar limit = muR*N*Rstar;
+    const scalar stop = Istar/deltaT;
+    if (sqr(stop)*wSqr <= sqr(limit))
+    {
+        return -stop*omegaRel;
+    }
 
-    return (-T/wMag)*omegaRel;
+    return (-limit/sqrt(wSqr))*omegaRel;
 }
 
 
