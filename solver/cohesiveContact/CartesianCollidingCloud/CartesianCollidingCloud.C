@@ -25,6 +25,7 @@ License
 #include "subCycleTime.H"
 #include "Switch.H"
 #include "meshTools.H"
+#include "collisionRecordsInPlace.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -396,6 +397,38 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
     parcels_.clear();
 
     this->updateCellOccupancy();
+}
+
+
+template<class CloudType>
+void Foam::CartesianCollidingCloud<CloudType>::sortPairRecords() const
+{
+    for (const parcelType& p : *this)
+    {
+        collisionRecordsInPlace::sortByPartner
+        (
+            const_cast<parcelType&>(p).collisionRecords().pairRecords()
+        );
+    }
+}
+
+
+template<class CloudType>
+void Foam::CartesianCollidingCloud<CloudType>::writeFields() const
+{
+    sortPairRecords();
+    CloudType::writeFields();
+}
+
+
+template<class CloudType>
+void Foam::CartesianCollidingCloud<CloudType>::writeObjects
+(
+    objectRegistry& obr
+) const
+{
+    sortPairRecords();
+    CloudType::writeObjects(obr);
 }
 
 

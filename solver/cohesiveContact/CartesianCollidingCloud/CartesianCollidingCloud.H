@@ -207,6 +207,23 @@ public:
             TrackCloudType& cloud,
             typename parcelType::trackingData& td
         );
+
+
+    // I-O
+
+        //- Each parcel's pair records in their partners' order (origin
+        //  processor, then id): what is written is then a function of the
+        //  contacts alone, not of the order the engine visited the pairs
+        //  in, so a restart writes what an uninterrupted run writes. The
+        //  order means nothing in memory (records are found by partner),
+        //  so it is set only here
+        void sortPairRecords() const;
+
+        //- Write the parcels' fields, the pair records sorted
+        virtual void writeFields() const;
+
+        //- Write the parcels' fields into obr, the pair records sorted
+        virtual void writeObjects(objectRegistry& obr) const;
 };
 
 

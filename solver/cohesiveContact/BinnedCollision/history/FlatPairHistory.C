@@ -210,14 +210,8 @@ void Foam::FlatPairHistory<ParcelType>::giveBack
         }
     }
 
-    for (label i = 0; i < nParcels; ++i)
-    {
-        collisionRecordsInPlace::sortByPartner
-        (
-            parcels[i]->collisionRecords().pairRecords()
-        );
-    }
-
+    // (in the records' order of this pass: the cloud sorts them by
+    // partner when it writes them)
     taken_ = false;
     matchRecords_ = true;
 }

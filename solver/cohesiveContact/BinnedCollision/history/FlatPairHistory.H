@@ -29,8 +29,9 @@ Description
     taken out of the parcels' collision records in neighbour-list order
     once a fluid step (and after a list build), used and expired there
     sub-step by sub-step by pairCollision's rules, and written back into
-    the records at the end of the fluid step (before a list build), sorted
-    by partner, so that the written state depends on the contacts alone.
+    the records at the end of the fluid step (before a list build); the
+    cloud sorts each parcel's records by partner when it writes them, so
+    that the written state depends on the contacts alone.
     When the next fluid step has the same parcels in the same order and no
     list build came between, the arrays are kept as they were written back
     (the records they wrote expire untouched after the first sub-step).
