@@ -421,15 +421,4 @@ void Foam::CartesianCollidingCloud<CloudType>::writeFields() const
 }
 
 
-template<class CloudType>
-void Foam::CartesianCollidingCloud<CloudType>::writeObjects
-(
-    objectRegistry& obr
-) const
-{
-    sortPairRecords();
-    CloudType::writeObjects(obr);
-}
-
-
 // ************************************************************************* //

@@ -219,11 +219,9 @@ public:
         //  so it is set only here
         void sortPairRecords() const;
 
-        //- Write the parcels' fields, the pair records sorted
+        //- Write the parcels' fields, the pair records sorted (the one
+        //  output of the records: writeObjects does not write them)
         virtual void writeFields() const;
-
-        //- Write the parcels' fields into obr, the pair records sorted
-        virtual void writeObjects(objectRegistry& obr) const;
 };
 
 
