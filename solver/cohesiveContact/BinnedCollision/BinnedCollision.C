@@ -154,7 +154,8 @@ bool Foam::BinnedCollision<CloudType>::gatherParcels()
 
     if (!same)
     {
-        // (the arrays have n entries: sizesKept needed as many parcels)
+        // Everything from the parcels again (the arrays already have n
+        // entries: sizesKept needed as many parcels as before)
         sizesKept = false;
         history_.invalidate();
         parcels_.setSize(n);

@@ -292,6 +292,11 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
     // A sub-step's closing half kick runs in the same pass over the
     // parcels as the next one's opening half kick (nothing reads the
     // parcels between them): one pass fewer a sub-step
+    auto halfKick = [](parcelType& p, const scalar dt)
+    {
+        p.U() += 0.5*dt*p.f()/p.mass();
+        p.angularMomentum() += 0.5*dt*p.torque();
+    };
     subCycleTime subCycle(time, nSubCycles);
     bool closeKick = false;
     scalar dtClose = 0;
@@ -306,12 +311,9 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
 
             if (closeKick)
             {
-                p.U() += 0.5*dtClose*p.f()/p.mass();
-                p.angularMomentum() += 0.5*dtClose*p.torque();
+                halfKick(p, dtClose);
             }
-
-            p.U() += 0.5*dt*p.f()/p.mass();
-            p.angularMomentum() += 0.5*dt*p.torque();
+            halfKick(p, dt);
 
             if (p.active())
             {
@@ -347,9 +349,7 @@ void Foam::CartesianCollidingCloud<CloudType>::motion
     // The last sub-step's closing half kick
     for (parcelType* pPtr : parcels_)
     {
-        parcelType& p = *pPtr;
-        p.U() += 0.5*dtClose*p.f()/p.mass();
-        p.angularMomentum() += 0.5*dtClose*p.torque();
+        halfKick(*pPtr, dtClose);
     }
     subCycle.endSubCycle();
 

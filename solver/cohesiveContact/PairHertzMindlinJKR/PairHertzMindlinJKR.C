@@ -581,8 +581,11 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
     const vector U_AB = pair.UA() - pair.UB();
     const scalar mA = pair.mA();
     const scalar mB = pair.mB();
-    const scalar sqrtSnMStar =
-        sqrtSnMStar_(mA, mB, [&]{ return sqrt(2.0*Estar_*mA*mB/(mA + mB)); });
+    const scalar sqrtTwoEstarMStar =
+        sqrtTwoEstarMStar_
+        (
+            mA, mB, [&]{ return sqrt(2.0*Estar_*mA*mB/(mA + mB)); }
+        );
     const scalar deltaT = this->owner().mesh().time().deltaTValue();
 
     // Eq 11 (with gamma > 0 in the root x = sqrt(a), x^3 = a^(3/2))
@@ -617,7 +620,7 @@ inline void Foam::PairHertzMindlinJKR<CloudType>::evaluateContact
     // Damping (eq 13), sqrt(S_n m*) = sqrt(2 E* m*) sqrt(r_s), with
     // sqrt(r_s) the root x itself when r_s = a = x^2
     const scalar sqrtRS = (!edem && gamma_ > 0) ? x : sqrt(rS);
-    const scalar etaN = dampCoeff_*sqrtSnMStar*sqrtRS;
+    const scalar etaN = dampCoeff_*sqrtTwoEstarMStar*sqrtRS;
 
     const vector fN_AB = (FJKR - etaN*(U_AB & n))*n;
 

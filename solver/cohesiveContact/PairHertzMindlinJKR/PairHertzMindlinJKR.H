@@ -228,7 +228,7 @@ class PairHertzMindlinJKR
         //- R* = rA rB/(rA + rB), sqrt(2 E* m*) of the normal damping and
         //  I* = IA IB/(IA + IB) of the rolling resistance
         mutable lastPair RStar_;
-        mutable lastPair sqrtSnMStar_;
+        mutable lastPair sqrtTwoEstarMStar_;
         mutable lastPair IStar_;
 
         //- 2 sqrt(5/6) |beta| of eqs 13-14, and sqrt(S_t/S_n) =
